@@ -1,5 +1,6 @@
 #include "pierflow/sph/neighbour_list.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace pierflow::sph {
@@ -16,9 +17,10 @@ std::uint8_t image_code(const NeighbourRange& r) {
   return static_cast<std::uint8_t>((sign(r.sx) + 1) + 3 * (sign(r.sy) + 1) + 9 * (sign(r.sz) + 1));
 }
 
-// Calls pair(i, j, image, wall_neighbour) for every listed pair, particle by particle in store
-// order within each cell, neighbours in the grids' range order; parallel over cells (each
-// particle is visited by one thread only).
+// Calls pair(i, j, image, wall_neighbour) for every listed pair: fluid particle i with its fluid
+// neighbours j > i and all its boundary neighbours, particle by particle in store order within
+// each cell, neighbours in the grids' range order; parallel over cells (each particle is visited
+// by one thread only).
 template <class Pair>
 void visit_pairs(std::span<const double> x, std::span<const double> y, std::span<const double> z,
                  std::uint32_t wall_begin, const CellGrid& fg, const CellGrid& wg, double radius2,
@@ -30,17 +32,17 @@ void visit_pairs(std::span<const double> x, std::span<const double> y, std::span
 #pragma omp for schedule(dynamic, 16)
     for (std::uint32_t c = 0; c < n_cells; ++c) {
       const std::uint32_t fb = fg.cell_begin(c), fe = fg.cell_end(c);
-      const std::uint32_t wb = wg.cell_begin(c) + wall_begin, we = wg.cell_end(c) + wall_begin;
-      if (fb == fe && wb == we) continue;
+      if (fb == fe) continue;
       const int nfr = fg.neighbour_ranges(c, fr);
-      const int nwr = fb == fe ? 0 : wg.neighbour_ranges(c, wr, wall_begin);
+      const int nwr = wg.neighbour_ranges(c, wr, wall_begin);
       auto scan = [&](std::uint32_t i, const NeighbourRange* rg, int nr, bool wall_neighbour) {
         for (int r = 0; r < nr; ++r) {
           const double sx = x[i] - rg[r].sx, sy = y[i] - rg[r].sy, sz = z[i] - rg[r].sz;
           const std::uint8_t code = image_code(rg[r]);
-          for (std::uint32_t j = rg[r].begin; j < rg[r].end; ++j) {
+          for (std::uint32_t j = wall_neighbour ? rg[r].begin : std::max(rg[r].begin, i + 1);
+               j < rg[r].end; ++j) {
             const double dx = sx - x[j], dy = sy - y[j], dz = sz - z[j];
-            if (j != i && dx * dx + dy * dy + dz * dz < radius2) pair(i, j, code, wall_neighbour);
+            if (dx * dx + dy * dy + dz * dz < radius2) pair(i, j, code, wall_neighbour);
           }
         }
       };
@@ -48,9 +50,31 @@ void visit_pairs(std::span<const double> x, std::span<const double> y, std::span
         scan(i, fr, nfr, false);
         scan(i, wr, nwr, true);
       }
-      for (std::uint32_t i = wb; i < we; ++i) scan(i, fr, nfr, false);
     }
   }
+}
+
+// The blocks of one grid axis: first cells (then the cell count) and colours. Blocks are 2 cells
+// wide; on a periodic axis the last block takes an odd cell (3 wide), and of an odd number of
+// blocks the last gets a third colour, so that two blocks of one colour are at least two cells
+// apart across the wrap as well.
+struct AxisBlocks {
+  std::vector<int> first;
+  std::vector<int> colour;
+  int colours = 1;
+};
+
+AxisBlocks axis_blocks(int cells, bool periodic) {
+  AxisBlocks a;
+  const int nb = periodic ? std::max(1, cells / 2) : (cells + 1) / 2;
+  for (int b = 0; b < nb; ++b) {
+    a.first.push_back(2 * b);
+    a.colour.push_back(b % 2);
+  }
+  a.first.push_back(cells);
+  if (periodic && nb > 1 && nb % 2 == 1) a.colour.back() = 2;
+  a.colours = *std::max_element(a.colour.begin(), a.colour.end()) + 1;
+  return a;
 }
 
 }  // namespace
@@ -59,7 +83,7 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
                           std::span<const double> z, std::size_t fluid_count,
                           std::size_t wall_begin, const CellGrid& fluid_grid,
                           const CellGrid& wall_grid, double radius_m) {
-  const std::size_t n = x.size(), nf = fluid_count, nw = n - wall_begin;
+  const std::size_t nf = fluid_count;
   const Domain& dom = fluid_grid.domain();
   const bool periodic = dom.periodic[0] || dom.periodic[1] || dom.periodic[2];
   for (int k = 0; k < 27; ++k) {
@@ -69,14 +93,10 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
   const std::uint32_t wb = static_cast<std::uint32_t>(wall_begin);
   const double radius2 = radius_m * radius_m;
 
-  // 1. count: fluid particle i at 2 i (fluid neighbours) and 2 i + 1 (boundary neighbours),
-  // boundary particle j at 2 nf + (j - wall_begin)
-  count_.assign(2 * nf + nw, 0);
-  auto slot = [&](std::uint32_t i, bool wall_neighbour) -> std::uint32_t& {
-    return i < wb ? count_[2 * i + wall_neighbour] : count_[2 * nf + (i - wb)];
-  };
+  // 1. count: fluid particle i at 2 i (fluid neighbours) and 2 i + 1 (boundary neighbours)
+  count_.assign(2 * nf, 0);
   visit_pairs(x, y, z, wb, fluid_grid, wall_grid, radius2,
-              [&](std::uint32_t i, std::uint32_t, std::uint8_t, bool w) { ++slot(i, w); });
+              [&](std::uint32_t i, std::uint32_t, std::uint8_t, bool w) { ++count_[2 * i + w]; });
 
   // 2. offsets; count_ becomes each list's next free entry
   fluid_off_.resize(2 * nf + 1);
@@ -87,40 +107,67 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
     count_[k] = static_cast<std::uint32_t>(total);
     total += c;
   }
-  fluid_off_[2 * nf] = static_cast<std::uint32_t>(total);
-  active_walls_.clear();
-  wall_off_.clear();
-  for (std::size_t k = 0; k < nw; ++k) {
-    std::uint32_t& c = count_[2 * nf + k];
-    if (c == 0) continue;
-    active_walls_.push_back(static_cast<std::uint32_t>(wall_begin + k));
-    wall_off_.push_back(static_cast<std::uint32_t>(total));
-    const std::uint32_t cnt = c;
-    c = static_cast<std::uint32_t>(total);
-    total += cnt;
-  }
-  wall_off_.push_back(static_cast<std::uint32_t>(total));
   if (total >= 0xFFFFFFFFull) throw std::length_error("too many neighbour pairs for the lists");
+  fluid_off_[2 * nf] = static_cast<std::uint32_t>(total);
 
   // 3. fill, in the same visiting order
   index_.resize(total);
   image_.resize(periodic ? total : 0);
-  wrapped_.assign(periodic ? n : 0, 0);
+  wrapped_.assign(periodic ? nf : 0, 0);
   visit_pairs(x, y, z, wb, fluid_grid, wall_grid, radius2,
               [&](std::uint32_t i, std::uint32_t j, std::uint8_t code, bool w) {
-                const std::uint32_t e = slot(i, w)++;
+                const std::uint32_t e = count_[2 * i + w]++;
                 index_[e] = j;
                 if (periodic) {
                   image_[e] = code;
                   if (code != kNoImage) wrapped_[i] = 1;
                 }
               });
+  build_schedule(fluid_grid);
+}
+
+void NeighbourList::build_schedule(const CellGrid& g) {
+  const std::array<int, 3> n = g.cells();
+  const Domain& dom = g.domain();
+  const AxisBlocks ax[3] = {axis_blocks(n[0], dom.periodic[0]), axis_blocks(n[1], dom.periodic[1]),
+                            axis_blocks(n[2], dom.periodic[2])};
+  runs_.clear();
+  task_off_.assign(1, 0);
+  colour_off_.assign(1, 0);
+  for (int kz = 0; kz < ax[2].colours; ++kz) {
+    for (int ky = 0; ky < ax[1].colours; ++ky) {
+      for (int kx = 0; kx < ax[0].colours; ++kx) {
+        for (std::size_t bz = 0; bz + 1 < ax[2].first.size(); ++bz) {
+          if (ax[2].colour[bz] != kz) continue;
+          for (std::size_t by = 0; by + 1 < ax[1].first.size(); ++by) {
+            if (ax[1].colour[by] != ky) continue;
+            for (std::size_t bx = 0; bx + 1 < ax[0].first.size(); ++bx) {
+              if (ax[0].colour[bx] != kx) continue;
+              const std::size_t before = runs_.size();
+              // cells sorted x fastest: each (y, z) row of the block is one run of indices
+              for (int cz = ax[2].first[bz]; cz < ax[2].first[bz + 1]; ++cz) {
+                for (int cy = ax[1].first[by]; cy < ax[1].first[by + 1]; ++cy) {
+                  const auto row = static_cast<std::uint32_t>(n[0] * (cy + n[1] * cz));
+                  const std::uint32_t b = g.cell_begin(row + ax[0].first[bx]);
+                  const std::uint32_t e = g.cell_end(row + ax[0].first[bx + 1] - 1);
+                  if (b < e) runs_.push_back({b, e});
+                }
+              }
+              if (runs_.size() > before)
+                task_off_.push_back(static_cast<std::uint32_t>(runs_.size()));
+            }
+          }
+        }
+        colour_off_.push_back(static_cast<std::uint32_t>(task_off_.size() - 1));
+      }
+    }
+  }
 }
 
 std::size_t NeighbourList::bytes() const {
-  return sizeof(std::uint32_t) * (fluid_off_.capacity() + active_walls_.capacity() +
-                                  wall_off_.capacity() + index_.capacity() + count_.capacity()) +
-         image_.capacity() + wrapped_.capacity();
+  return sizeof(std::uint32_t) * (fluid_off_.capacity() + index_.capacity() + count_.capacity() +
+                                  task_off_.capacity() + colour_off_.capacity()) +
+         sizeof(Run) * runs_.capacity() + image_.capacity() + wrapped_.capacity();
 }
 
 }  // namespace pierflow::sph

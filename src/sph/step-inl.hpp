@@ -8,8 +8,11 @@
 // the same geometry (fluid that left the domain waits, inert, in between), so that a loop visits
 // fluid and wall neighbours separately: wall-wall pairs (which change nothing, both particles
 // being fixed) are never visited, and whether a pair involves a wall is known at compile time.
-// The per-step passes (rates, forces) walk Verlet lists (neighbour_list.hpp) rebuilt, with a
-// re-sort, only when a particle has moved half the skin; the occasional passes (Shepard, probes)
+// The pair passes (Shepard of the fluid, rates, forces) walk Verlet half lists
+// (neighbour_list.hpp), rebuilt with a re-sort only when a particle has moved half the skin: each
+// pair is evaluated once and its equal and opposite parts go to both particles, in the colour
+// schedule of the lists, so that no two threads add to one particle and every particle receives
+// its terms in an order fixed by the lists alone. The Shepard filter of the walls and the probes
 // walk the grids, whose cells are no smaller than support + skin, so they stay valid between
 // rebuilds too.
 #include <omp.h>
@@ -46,6 +49,7 @@ using StepFn = void (*)(Solver&);
 struct Solver::Impl {
   StepFn step = nullptr;
   std::vector<double> scratch;
+  std::vector<double> acc;  // per-fluid accumulators of the pair passes
   NeighbourList list;
   // positions when the lists were built (boundary particles: their fixed positions), m
   std::vector<double> xb, yb, zb;
@@ -101,6 +105,22 @@ inline void for_each_listed(const ParticleStore& P, const NeighbourList& L, std:
   }
 }
 
+// Calls visit(i) for every active fluid particle in the colour schedule of the lists: the
+// tasks of one colour shared among the threads, the colours one after the other. Must be called
+// by every thread of a parallel region.
+template <class F>
+inline void for_each_coloured(const NeighbourList& L, F&& visit) {
+  for (std::size_t c = 0; c < L.colours(); ++c) {
+    const std::uint32_t tb = L.colour_first(c), te = L.colour_first(c + 1);
+#pragma omp for schedule(dynamic, 1)
+    for (std::uint32_t t = tb; t < te; ++t) {
+      for (const NeighbourList::Run& run : L.task_runs(t)) {
+        for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
+      }
+    }
+  }
+}
+
 inline bool finite_all(double a, double b, double c) {
   return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
 }
@@ -132,8 +152,9 @@ struct StepKernel {
           repulsive(st.repulsive_groups) {}
 
     // Adds to a (m/s^2) the pair acceleration of fluid particle i due to j (a boundary particle
-    // when Wall); returns the continuity term V_j (v_ij . grad_i W_ij) (1/s).
-    // x_ij = (dx, dy, dz), 0 < r2 < support^2.
+    // when Wall); for a fluid j the acceleration of j due to i is exactly its negative. Returns
+    // v_ij . grad_i W_ij (1/(m^3 s)), the continuity term of either particle over the other's
+    // volume (eq. 15). x_ij = (dx, dy, dz), 0 < r2 < support^2.
     template <bool Wall>
     double add(std::uint32_t i, std::uint32_t j, double dx, double dy, double dz, double r2,
                double a[3]) const {
@@ -163,7 +184,7 @@ struct StepKernel {
           a[0] += k * dx, a[1] += k * dy, a[2] += k * dz;
         }
       }
-      return P.vol[j] * f * vdx;
+      return f * vdx;
     }
 
     const ParticleStore& P;
@@ -192,7 +213,7 @@ struct StepKernel {
 
     // 2. Shepard density re-initialisation (eq. 18), fluid and boundary particles
     if (st.shepard_interval > 0 && s.steps_ > 0 && s.steps_ % st.shepard_interval == 0) {
-      shepard_pass(P, list, s.fluid_grid_, wg, K, rho0, im.scratch);
+      shepard_pass(P, list, s.fluid_grid_, wg, K, rho0, im.scratch, im.acc);
     }
     double t2 = omp_get_wtime();
     s.times_.shepard_s += t2 - t1;
@@ -212,13 +233,13 @@ struct StepKernel {
 
     // 4. strain rate and effective viscosity (eqs. 1-6); a Newtonian run needs no such pass
     double eta_max = Fx::viscous ? st.eta_b_Pa_s : 0.0;
-    if constexpr (Fx::rates) eta_max = rates_pass(P, list, K, st);
+    if constexpr (Fx::rates) eta_max = rates_pass(P, list, K, st, im.acc);
     double t4 = omp_get_wtime();
     if constexpr (Fx::rates) s.times_.rates_s += t4 - t3;  // compiled out without the pass
 
     // 5. continuity (15) and momentum (17)
     const PairLaw law(P, st, K);
-    forces_pass(P, list, K, law, st);
+    forces_pass(P, list, law, K, st);
     if (s.probe_requested_) {
       probe_pass(s, law, K);
       s.probe_requested_ = false;
@@ -268,32 +289,49 @@ struct StepKernel {
     s.times_.integrate_s += omp_get_wtime() - t5;
   }
 
-  // Shepard filter (eq. 18) of the fluid (over its lists) and of every boundary particle (over
-  // the cells: the filter smooths walls among themselves too, which keeps the inner layers, out
-  // of the fluid's reach, in step with the outer ones that carry the wall pressure).
+  // Shepard filter (eq. 18) of the fluid (over its half lists) and of every boundary particle
+  // (over the cells: the filter smooths walls among themselves too, which keeps the inner layers,
+  // out of the fluid's reach, in step with the outer ones that carry the wall pressure).
   static void shepard_pass(ParticleStore& P, const NeighbourList& L, const CellGrid& fg,
                            const CellGrid& wg, const Kernel<Shape>& K, double rho0,
-                           std::vector<double>& filtered) {
+                           std::vector<double>& filtered, std::vector<double>& acc) {
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
     const std::uint32_t wall_offset = static_cast<std::uint32_t>(P.wall_begin);
     const std::uint32_t n_cells = wg.cell_count();
     const std::size_t n = P.size();
     filtered.resize(n);
+    acc.resize(2 * std::size_t{nf});
+    double* num = acc.data();  // sum of W_ij (m cancels), then of W_ij / rho_j
+    double* den = acc.data() + nf;
     const double w0 = K.w(0.0);
 #pragma omp parallel
     {
-      double num = 0.0, den = 0.0;  // m cancels
+#pragma omp for schedule(static)
+      for (std::uint32_t i = 0; i < nf; ++i) num[i] = w0, den[i] = w0 / P.rho[i];
+      detail::for_each_coloured(L, [&](std::uint32_t i) {
+        const double inv_rho_i = 1.0 / P.rho[i];
+        double num_i = 0.0, den_i = 0.0;
+        detail::for_each_listed(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+                                [&](std::uint32_t j, double, double, double, double r2) {
+                                  const double w = K.w(std::sqrt(r2));
+                                  num_i += w, den_i += w / P.rho[j];
+                                  num[j] += w, den[j] += w * inv_rho_i;
+                                });
+        detail::for_each_listed(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
+                                [&](std::uint32_t j, double, double, double, double r2) {
+                                  const double w = K.w(std::sqrt(r2));
+                                  num_i += w, den_i += w / P.rho[j];
+                                });
+        num[i] += num_i, den[i] += den_i;
+      });
+#pragma omp for schedule(static) nowait
+      for (std::uint32_t i = 0; i < nf; ++i) filtered[i] = num[i] / den[i];
+      double wnum = 0.0, wden = 0.0;
       auto add = [&](std::uint32_t j, double, double, double, double r2) {
         const double w = K.w(std::sqrt(r2));
-        num += w;
-        den += w / P.rho[j];
+        wnum += w;
+        wden += w / P.rho[j];
       };
-#pragma omp for schedule(dynamic, 256) nowait
-      for (std::uint32_t i = 0; i < nf; ++i) {
-        num = w0, den = w0 / P.rho[i];
-        detail::for_each_listed(P, L, i, L.fluid_first(i), L.fluid_end(i), K.support2, add);
-        filtered[i] = num / den;
-      }
       NeighbourRange fr[CellGrid::max_ranges], wr[CellGrid::max_ranges];
 #pragma omp for schedule(dynamic, 16)
       for (std::uint32_t c = 0; c < n_cells; ++c) {
@@ -302,10 +340,10 @@ struct StepKernel {
         const int nfr = fg.neighbour_ranges(c, fr);
         const int nwr = wg.neighbour_ranges(c, wr, wall_offset);
         for (std::uint32_t i = wb; i < we; ++i) {
-          num = den = 0.0;  // itself comes with the wall ranges
+          wnum = wden = 0.0;  // itself comes with the wall ranges
           detail::for_each_neighbour(P, P.x[i], P.y[i], P.z[i], fr, nfr, K.support2, add);
           detail::for_each_neighbour(P, P.x[i], P.y[i], P.z[i], wr, nwr, K.support2, add);
-          filtered[i] = num / den;
+          filtered[i] = wnum / wden;
         }
       }
     }
@@ -324,88 +362,118 @@ struct StepKernel {
   // plus the Smagorinsky eddy viscosity with the closure; walls enter with their no-slip
   // mirrored velocity. Returns the largest effective viscosity (Pa s).
   static double rates_pass(ParticleStore& P, const NeighbourList& L, const Kernel<Shape>& K,
-                           const SolverSettings& st) {
+                           const SolverSettings& st, std::vector<double>& acc) {
     const BinghamDruckerPrager law{st.eta_b_Pa_s, st.friction, st.cohesion_Pa, st.papanastasiou_m_s,
                                    st.eta_max_Pa_s};
     const SmagorinskyClosure closure{st.smagorinsky_cs * st.smagorinsky_cs * st.dx_m * st.dx_m};
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
+    // L_ab = dv_a / dx_b = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b, 9 per particle. A fluid pair
+    // gives u x_ij with u = (v_j - v_i) f to both particles, over the other's volume.
+    acc.resize(9 * std::size_t{nf});
+    double* grad_v = acc.data();
     double eta_max = 0.0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : eta_max)
-    for (std::uint32_t i = 0; i < nf; ++i) {
-      const double vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
-      // L_ab = dv_a / dx_b = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b
-      double l[3][3] = {};
-      auto add = [&](std::uint32_t j, double dx, double dy, double dz, double r2, double beta) {
-        const double f = beta * P.vol[j] * K.grad_factor(std::sqrt(r2));
-        const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
-        for (int c = 0; c < 3; ++c)
-          l[c][0] += u[c] * dx, l[c][1] += u[c] * dy, l[c][2] += u[c] * dz;
-      };
-      detail::for_each_listed(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
-                              [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                add(j, dx, dy, dz, r2, 1.0);
-                              });
-      detail::for_each_listed(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
-                              [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                add(j, dx, dy, dz, r2, wall_factor(P, j, dx, dy, dz));
-                              });
-      // deviatoric strain rate e_dot (eqs. 3-4) and gamma_dot = sqrt(2 e_dot : e_dot) (eq. 2)
-      const double tr3 = (l[0][0] + l[1][1] + l[2][2]) / 3.0;
-      const double exx = l[0][0] - tr3, eyy = l[1][1] - tr3, ezz = l[2][2] - tr3;
-      const double exy = 0.5 * (l[0][1] + l[1][0]), exz = 0.5 * (l[0][2] + l[2][0]),
-                   eyz = 0.5 * (l[1][2] + l[2][1]);
-      const double e2 =
-          exx * exx + eyy * eyy + ezz * ezz + 2.0 * (exy * exy + exz * exz + eyz * eyz);
-      const double gamma_dot = std::sqrt(2.0 * e2);
-      double eta = st.eta_b_Pa_s;
-      if constexpr (Fx::yield) eta = law.viscosity(gamma_dot, P.p[i]);
-      if constexpr (Fx::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
-      P.eta[i] = eta;
-      eta_max = std::max(eta_max, eta);
+#pragma omp parallel reduction(max : eta_max)
+    {
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < 9 * std::size_t{nf}; ++k) grad_v[k] = 0.0;
+      detail::for_each_coloured(L, [&](std::uint32_t i) {
+        const double vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i], vol_i = P.vol[i];
+        double l[9] = {};
+        detail::for_each_listed(
+            P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+            [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+              const double f = K.grad_factor(std::sqrt(r2));
+              const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
+              const double vol_j = P.vol[j];
+              double* lj = grad_v + 9 * std::size_t{j};
+              for (int c = 0; c < 3; ++c) {
+                const double ux = u[c] * dx, uy = u[c] * dy, uz = u[c] * dz;
+                l[3 * c] += vol_j * ux, l[3 * c + 1] += vol_j * uy, l[3 * c + 2] += vol_j * uz;
+                lj[3 * c] += vol_i * ux, lj[3 * c + 1] += vol_i * uy, lj[3 * c + 2] += vol_i * uz;
+              }
+            });
+        detail::for_each_listed(
+            P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
+            [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+              const double f =
+                  wall_factor(P, j, dx, dy, dz) * P.vol[j] * K.grad_factor(std::sqrt(r2));
+              const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
+              for (int c = 0; c < 3; ++c)
+                l[3 * c] += u[c] * dx, l[3 * c + 1] += u[c] * dy, l[3 * c + 2] += u[c] * dz;
+            });
+        double* li = grad_v + 9 * std::size_t{i};
+        for (int k = 0; k < 9; ++k) li[k] += l[k];
+      });
+#pragma omp for schedule(static)
+      for (std::uint32_t i = 0; i < nf; ++i) {
+        const double* g = grad_v + 9 * std::size_t{i};
+        // deviatoric strain rate e_dot (eqs. 3-4) and gamma_dot = sqrt(2 e_dot : e_dot) (eq. 2)
+        const double tr3 = (g[0] + g[4] + g[8]) / 3.0;
+        const double exx = g[0] - tr3, eyy = g[4] - tr3, ezz = g[8] - tr3;
+        const double exy = 0.5 * (g[1] + g[3]), exz = 0.5 * (g[2] + g[6]),
+                     eyz = 0.5 * (g[5] + g[7]);
+        const double e2 =
+            exx * exx + eyy * eyy + ezz * ezz + 2.0 * (exy * exy + exz * exz + eyz * eyz);
+        const double gamma_dot = std::sqrt(2.0 * e2);
+        double eta = st.eta_b_Pa_s;
+        if constexpr (Fx::yield) eta = law.viscosity(gamma_dot, P.p[i]);
+        if constexpr (Fx::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
+        P.eta[i] = eta;
+        eta_max = std::max(eta_max, eta);
+      }
     }
     return eta_max;
   }
 
-  static void forces_pass(ParticleStore& P, const NeighbourList& L, const Kernel<Shape>& K,
-                          const PairLaw& law, const SolverSettings& st) {
+  // Continuity (eq. 15) of fluid and boundary particles and momentum (eq. 17) of the fluid, one
+  // evaluation per pair: the fluid neighbour j receives the opposite acceleration and its own
+  // continuity term; a boundary particle (dynamic boundary) receives its continuity term only.
+  static void forces_pass(ParticleStore& P, const NeighbourList& L, const PairLaw& law,
+                          const Kernel<Shape>& K, const SolverSettings& st) {
     const double gx = st.gravity_m_s2[0], gy = st.gravity_m_s2[1], gz = st.gravity_m_s2[2];
-    const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
-    const std::span<const std::uint32_t> walls = L.active_walls();
-    const std::uint32_t nw = static_cast<std::uint32_t>(walls.size());
+    const std::size_t nf = P.fluid_count, n = P.size(), wall_begin = P.wall_begin;
+    double* ax = P.ax.data();
+    double* ay = P.ay.data();
+    double* az = P.az.data();
+    double* cont = P.drho.data();  // sum of V_j v_ij . grad_i W_ij, then rho_i times it
 #pragma omp parallel
     {
-#pragma omp for schedule(dynamic, 256) nowait
-      for (std::uint32_t i = 0; i < nf; ++i) {
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < nf; ++i) ax[i] = ay[i] = az[i] = cont[i] = 0.0;
+#pragma omp for schedule(static)
+      for (std::size_t i = wall_begin; i < n; ++i) cont[i] = 0.0;
+      detail::for_each_coloured(L, [&](std::uint32_t i) {
         double a[3] = {0.0, 0.0, 0.0};
-        double cont = 0.0;
+        double cont_i = 0.0;
+        const double vol_i = P.vol[i];
         detail::for_each_listed(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                                 [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                  if (r2 > 0.0)
-                                    cont += law.template add<false>(i, j, dx, dy, dz, r2, a);
+                                  if (r2 == 0.0) return;  // coincident: no direction
+                                  double da[3] = {0.0, 0.0, 0.0};
+                                  const double c =
+                                      law.template add<false>(i, j, dx, dy, dz, r2, da);
+                                  a[0] += da[0], a[1] += da[1], a[2] += da[2];
+                                  ax[j] -= da[0], ay[j] -= da[1], az[j] -= da[2];
+                                  cont_i += P.vol[j] * c;
+                                  cont[j] += vol_i * c;
                                 });
         detail::for_each_listed(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                                 [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                  if (r2 > 0.0)
-                                    cont += law.template add<true>(i, j, dx, dy, dz, r2, a);
+                                  if (r2 == 0.0) return;
+                                  const double c = law.template add<true>(i, j, dx, dy, dz, r2, a);
+                                  cont_i += P.vol[j] * c;
+                                  cont[j] += vol_i * c;
                                 });
-        P.ax[i] = a[0] + gx, P.ay[i] = a[1] + gy, P.az[i] = a[2] + gz;
-        P.drho[i] = P.rho[i] * cont;
+        ax[i] += a[0], ay[i] += a[1], az[i] += a[2];
+        cont[i] += cont_i;
+      });
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < nf; ++i) {
+        ax[i] += gx, ay[i] += gy, az[i] += gz;
+        cont[i] *= P.rho[i];
       }
-      // dynamic boundary particles: density only (eq. 15), from their fluid neighbours; a wall
-      // with none listed keeps the zero rate its rebuild gave it
-#pragma omp for schedule(dynamic, 256)
-      for (std::uint32_t k = 0; k < nw; ++k) {
-        const std::uint32_t i = walls[k];
-        const double vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i];
-        double sum = 0.0;
-        detail::for_each_listed(P, L, i, L.wall_off(k), L.wall_off(k + 1), K.support2,
-                                [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                  const double vdx = (vxi - P.vx[j]) * dx + (vyi - P.vy[j]) * dy +
-                                                     (vzi - P.vz[j]) * dz;
-                                  sum += P.vol[j] * K.grad_factor(std::sqrt(r2)) * vdx;
-                                });
-        P.drho[i] = P.rho[i] * sum;
-      }
+#pragma omp for schedule(static)
+      for (std::size_t i = wall_begin; i < n; ++i) cont[i] *= P.rho[i];
     }
   }
 
@@ -446,7 +514,6 @@ struct StepKernel {
       std::copy_n(im.scratch.begin(), nf, v->begin());
     }
     im.list.build(im.xb, im.yb, im.zb, nf, P.wall_begin, s.fluid_grid_, s.wall_grid_, radius_m);
-    std::fill(P.drho.begin() + static_cast<std::ptrdiff_t>(P.wall_begin), P.drho.end(), 0.0);
     im.rebuild = im.keep_listed = false;
     im.max_move2 = 0.0;
     ++im.rebuilds;

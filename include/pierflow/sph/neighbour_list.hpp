@@ -4,10 +4,18 @@
 // lists are built. The lists stay complete, and the pair loops need not test the candidates of
 // 27 cells, until some particle has moved half the skin; the solver then re-sorts and rebuilds.
 //
-// Lists hold, for each active fluid particle, its fluid and then its boundary neighbours, and
-// for each boundary particle its fluid neighbours (boundary-boundary pairs change nothing).
-// Entries follow the cell grids' deterministic range order, so every gather over them is
-// bitwise independent of the thread count.
+// The lists are half lists: each pair is listed once, so a pass evaluates it once and adds its
+// equal and opposite parts to both particles (Newton's third law). Fluid particle i lists its
+// fluid neighbours j > i and all its boundary neighbours; boundary particles list nothing
+// (boundary-boundary pairs change nothing, and a fluid-boundary pair is the fluid's).
+//
+// Adding to the neighbour j from the thread that handles i would race, so the passes follow a
+// colour schedule (docs/theory.md §5): the fluid grid is cut into blocks of 2 x 2 x 2 cells, and
+// the blocks are coloured so that two blocks of one colour are two cells apart. A pair reaches at
+// most one cell out of the block of i, so the tasks of one colour write disjoint particles and
+// run in parallel; the colours run one after the other. Every particle therefore receives its
+// pair terms in one fixed order (colour, task, list order), whatever the number of threads:
+// the sums are bitwise independent of the thread count.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +28,11 @@ namespace pierflow::sph {
 
 class NeighbourList {
  public:
+  // A contiguous run of sorted fluid indices [begin, end).
+  struct Run {
+    std::uint32_t begin, end;
+  };
+
   // Lists the pairs closer than radius_m among positions (x, y, z) of a store whose active fluid
   // is [0, fluid_count) and whose boundary particles are [wall_begin, x.size()). Both grids must
   // have been binned with these positions (the fluid part sorted by cell) and have cells no
@@ -28,15 +41,11 @@ class NeighbourList {
              std::size_t fluid_count, std::size_t wall_begin, const CellGrid& fluid_grid,
              const CellGrid& wall_grid, double radius_m);
 
-  // Fluid particle i: fluid neighbours at entries [fluid_first(i), wall_first(i)), boundary
-  // neighbours at [wall_first(i), fluid_end(i)).
+  // Fluid particle i: fluid neighbours j > i at entries [fluid_first(i), wall_first(i)),
+  // boundary neighbours at [wall_first(i), fluid_end(i)).
   std::uint32_t fluid_first(std::size_t i) const { return fluid_off_[2 * i]; }
   std::uint32_t wall_first(std::size_t i) const { return fluid_off_[2 * i + 1]; }
   std::uint32_t fluid_end(std::size_t i) const { return fluid_off_[2 * i + 2]; }
-  // The boundary particles with at least one fluid neighbour, in store order; boundary particle
-  // active_walls()[k] has its fluid neighbours at entries [wall_off(k), wall_off(k + 1)).
-  std::span<const std::uint32_t> active_walls() const { return active_walls_; }
-  std::uint32_t wall_off(std::size_t k) const { return wall_off_[k]; }
 
   // Neighbour index of every entry.
   const std::uint32_t* index() const { return index_.data(); }
@@ -48,19 +57,30 @@ class NeighbourList {
   // The shift (m) to add to a neighbour's position for image code k (0..26).
   const std::array<double, 3>& image_shift(std::uint8_t k) const { return shift_[k]; }
 
+  // The colour schedule: colours 0 .. colours() - 1, run in order; colour c has the tasks
+  // [colour_first(c), colour_first(c + 1)); task t covers the fluid runs task_runs(t), in order.
+  std::size_t colours() const { return colour_off_.size() - 1; }
+  std::uint32_t colour_first(std::size_t c) const { return colour_off_[c]; }
+  std::span<const Run> task_runs(std::uint32_t t) const {
+    return std::span(runs_).subspan(task_off_[t], task_off_[t + 1] - task_off_[t]);
+  }
+
   std::size_t entries() const { return index_.size(); }
   // Heap bytes the lists hold.
   std::size_t bytes() const;
 
  private:
+  void build_schedule(const CellGrid& fluid_grid);
+
   std::vector<std::uint32_t> fluid_off_;  // 2 fluid_count + 1 offsets
-  std::vector<std::uint32_t> active_walls_;
-  std::vector<std::uint32_t> wall_off_;  // active_walls_.size() + 1 offsets
   std::vector<std::uint32_t> index_;
   std::vector<std::uint8_t> image_;    // per entry, only in a periodic domain
-  std::vector<std::uint8_t> wrapped_;  // per store index: 1 if any entry has a non-zero image
+  std::vector<std::uint8_t> wrapped_;  // per fluid index: 1 if any entry has a non-zero image
   std::vector<std::uint32_t> count_;   // scratch: entries per particle while building
   std::array<std::array<double, 3>, 27> shift_{};
+  std::vector<Run> runs_;
+  std::vector<std::uint32_t> task_off_;    // tasks + 1 offsets into runs_
+  std::vector<std::uint32_t> colour_off_;  // colours + 1 offsets into the tasks
 };
 
 }  // namespace pierflow::sph
