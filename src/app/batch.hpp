@@ -28,7 +28,7 @@ struct BatchRequest {
   std::vector<std::filesystem::path> sites;
   std::filesystem::path out_dir;
   std::optional<Shard> shard;
-  RunRequest overrides;  // preset, dx, duration and threads for every site
+  RunRequest overrides;  // preset, dx, duration, closure, artificial viscosity, threads
 };
 
 // Runs and assesses every site of the shard into out_dir/<site>-<resolution>/ and writes

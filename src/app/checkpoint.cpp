@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string_view>
@@ -42,27 +43,57 @@ std::uint64_t get_u64(std::string_view bytes, std::size_t at) {
   return value;
 }
 
+template <class Enum>
+json optional_name(const std::optional<Enum>& v) {
+  return v ? json(std::string(site::to_string(*v))) : json(nullptr);
+}
+
+json optional_number(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+
+// The enum value `v` names; nothing for null.
+template <class Enum, std::size_t N>
+std::optional<Enum> name_of(const json& v, const std::array<std::string_view, N>& names) {
+  if (v.is_null()) return std::nullopt;
+  const std::string name = v.get<std::string>();
+  for (std::size_t k = 0; k < N; ++k) {
+    if (names[k] == name) return static_cast<Enum>(k);
+  }
+  throw std::runtime_error("unknown setting " + name);
+}
+
+std::optional<double> number_of(const json& v) {
+  if (v.is_null()) return std::nullopt;
+  return v.get<double>();
+}
+
 json request_json(const RunRequest& r) {
-  auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   return {{"site_file", r.site_file.string()},
-          {"preset", r.preset ? json(std::string(site::to_string(*r.preset))) : json(nullptr)},
-          {"dx_m", optional(r.dx_m)},
-          {"duration_s", optional(r.duration_s)},
+          {"preset", optional_name(r.preset)},
+          {"dx_m", optional_number(r.dx_m)},
+          {"duration_s", optional_number(r.duration_s)},
+          {"kernel", optional_name(r.kernel)},
+          {"h_over_dx", optional_number(r.h_over_dx)},
+          {"eta_max_Pa_s", optional_number(r.eta_max_Pa_s)},
+          {"closure", optional_name(r.closure)},
+          {"artificial_viscosity_alpha", optional_number(r.artificial_viscosity_alpha)},
           {"threads", r.threads}};
 }
 
 RunRequest request_of(const json& j) {
+  // A key added after the first checkpoints were written: null when they lack it.
+  auto later = [&j](const char* key) { return j.value(key, json(nullptr)); };
   RunRequest r;
   r.site_file = j.at("site_file").get<std::string>();
-  if (!j.at("preset").is_null()) {
-    const std::string name = j.at("preset").get<std::string>();
-    for (std::size_t k = 0; k < site::kPresetNames.size(); ++k) {
-      if (site::kPresetNames[k] == name) r.preset = static_cast<site::Preset>(k);
-    }
-    if (!r.preset) throw std::runtime_error("unknown preset " + name);
-  }
-  if (!j.at("dx_m").is_null()) r.dx_m = j.at("dx_m").get<double>();
-  if (!j.at("duration_s").is_null()) r.duration_s = j.at("duration_s").get<double>();
+  r.preset = name_of<site::Preset>(j.at("preset"), site::kPresetNames);
+  r.dx_m = number_of(j.at("dx_m"));
+  r.duration_s = number_of(j.at("duration_s"));
+  r.kernel = name_of<site::Kernel>(later("kernel"), site::kKernelNames);
+  r.h_over_dx = number_of(later("h_over_dx"));
+  r.eta_max_Pa_s = number_of(later("eta_max_Pa_s"));
+  r.closure = name_of<site::TurbulenceClosure>(later("closure"), site::kTurbulenceClosureNames);
+  r.artificial_viscosity_alpha = number_of(later("artificial_viscosity_alpha"));
   r.threads = j.at("threads").get<int>();
   return r;
 }

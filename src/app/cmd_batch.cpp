@@ -20,11 +20,11 @@ extern "C" void on_batch_stop(int signal_number) {
 
 struct BatchOptions {
   std::vector<std::string> sites;
-  std::string out, shard, preset;
-  double dx_m = 0.0, duration_s = 0.0;
+  std::string out, shard, preset, closure;
+  double dx_m = 0.0, duration_s = 0.0, alpha = 0.0;
   int threads = 0;
   CLI::Option *shard_option = nullptr, *preset_option = nullptr, *dx_option = nullptr,
-              *duration_option = nullptr;
+              *duration_option = nullptr, *closure_option = nullptr, *alpha_option = nullptr;
 };
 
 }  // namespace
@@ -44,6 +44,12 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
   o->duration_option =
       cmd->add_option("--duration", o->duration_s, "simulated time, s, for every site")
           ->check(CLI::PositiveNumber);
+  o->closure_option =
+      cmd->add_option("--closure", o->closure, "turbulence closure for every site: auto, on, off")
+          ->check(CLI::IsMember({"auto", "on", "off"}));
+  o->alpha_option = cmd->add_option("--artificial-viscosity", o->alpha,
+                                    "Monaghan alpha in [0, 1] for every site, 0 = off")
+                        ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   cmd->callback([o, &exit_code] {
     exit_code = run_command_body<InputError>([&] {
@@ -58,6 +64,8 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       if (*o->preset_option) request.overrides.preset = presets.at(o->preset);
       if (*o->dx_option) request.overrides.dx_m = o->dx_m;
       if (*o->duration_option) request.overrides.duration_s = o->duration_s;
+      if (*o->closure_option) request.overrides.closure = parse_closure(o->closure, "--closure");
+      if (*o->alpha_option) request.overrides.artificial_viscosity_alpha = o->alpha;
       request.overrides.threads = o->threads;
       struct sigaction action {};
       action.sa_handler = on_batch_stop;

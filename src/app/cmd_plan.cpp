@@ -31,6 +31,8 @@ struct PlanOptions {
   std::string site_file;
   int threads = 0;
   std::optional<double> duration_s;
+  std::optional<site::TurbulenceClosure> closure;
+  std::optional<double> artificial_viscosity_alpha;
   bool calibrate = false;
   long calibration_steps = CalibrationOptions{}.timed_steps;
 };
@@ -73,10 +75,13 @@ class ModelSource {
                  machine_.threads);
       CalibrationOptions co;
       co.timed_steps = options_.calibration_steps;
-      // The calibration scenes take the run's closure decision, so that they time its scheme.
+      // The calibration scenes take the run's closure and artificial viscosity as decided for
+      // its scene, so that they time its scheme.
       scene::SceneOptions scene_options = run_scene_options(run.request);
-      scene_options.closure = run.scene.settings.smagorinsky_cs > 0.0 ? scene::ClosureMode::on
-                                                                      : scene::ClosureMode::off;
+      scene_options.closure = run.scene.settings.smagorinsky_cs > 0.0
+                                  ? site::TurbulenceClosure::on
+                                  : site::TurbulenceClosure::off;
+      scene_options.artificial_viscosity_alpha = run.scene.settings.artificial_viscosity_alpha;
       c = calibrate(machine_, run.material, run.site.simulation, scene_options, co, &std::cout);
       try {
         save_calibration(store_, *c);
@@ -134,6 +139,8 @@ int run_plan(const PlanOptions& options) {
   RunRequest base;
   base.site_file = options.site_file;
   base.duration_s = options.duration_s;
+  base.closure = options.closure;
+  base.artificial_viscosity_alpha = options.artificial_viscosity_alpha;
   base.threads = options.threads;
   const PreparedRun own = prepare_run(base);
   fmt::print("pierflow plan: site {} ({}), {:g} s of flow, threads: {}\n", own.site.name,
@@ -223,6 +230,8 @@ int run_plan(const PlanOptions& options) {
 Subcommand register_plan_command(CLI::App& cli) {
   auto options = std::make_shared<PlanOptions>();
   auto duration = std::make_shared<double>(0.0);
+  auto alpha = std::make_shared<double>(0.0);
+  auto closure = std::make_shared<std::string>();
   CLI::App* plan = cli.add_subcommand(
       "plan", "particles, memory, steps and estimated wall time of every resolution preset");
   plan->add_option("SITE", options->site_file, "site file (YAML, docs/site-format.md)")->required();
@@ -231,6 +240,14 @@ Subcommand register_plan_command(CLI::App& cli) {
   CLI::Option* duration_option =
       plan->add_option("--duration", *duration, "simulated time, s; overrides the site's")
           ->check(CLI::PositiveNumber);
+  CLI::Option* closure_option =
+      plan->add_option("--closure", *closure,
+                       "turbulence closure: auto, on or off; overrides the site's")
+          ->check(CLI::IsMember({"auto", "on", "off"}));
+  CLI::Option* alpha_option =
+      plan->add_option("--artificial-viscosity", *alpha,
+                       "Monaghan alpha in [0, 1], 0 = off; overrides the site's")
+          ->check(CLI::Range(0.0, 1.0));
   plan->add_flag("--calibrate", options->calibrate,
                  "measure the throughput of this machine again (else the stored calibration)");
   plan->add_option("--calibration-steps", options->calibration_steps,
@@ -238,7 +255,11 @@ Subcommand register_plan_command(CLI::App& cli) {
       ->check(CLI::PositiveNumber);
   return {plan, [=] {
             if (*duration_option) options->duration_s = *duration;
-            return run_guarded([&] { return run_plan(*options); });
+            if (*alpha_option) options->artificial_viscosity_alpha = *alpha;
+            return run_guarded([&] {
+              if (*closure_option) options->closure = parse_closure(*closure, "--closure");
+              return run_plan(*options);
+            });
           }};
 }
 

@@ -38,7 +38,7 @@ void install_study_stop_handlers() {
 struct StudyOptions {
   StudyRequest request;
   std::string site_file, out_dir;
-  std::vector<std::string> kernels;
+  std::vector<std::string> kernels, closures;
   double duration_s = 0.0;
 };
 
@@ -61,6 +61,7 @@ int run_study_command(StudyOptions& o) {
   r.site_file = o.site_file;
   r.out_dir = o.out_dir;
   for (const std::string& k : o.kernels) r.kernels.push_back(parse_kernel(k));
+  for (const std::string& c : o.closures) r.closures.push_back(parse_closure(c, "--closure"));
   StudyControl control;
   control.out = &std::cout;
   control.progress = &std::cerr;
@@ -97,6 +98,8 @@ Subcommand register_study_command(CLI::App& cli) {
                    "regularisation caps eta_max, Pa s (default: docs/scenes.md)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  study->add_option("--closure", o->closures, "turbulence closures to compare: on, off, auto")
+      ->delimiter(',');
   CLI::Option* duration =
       study->add_option("--duration", o->duration_s, "simulated time of every run, s")
           ->check(CLI::PositiveNumber);

@@ -63,6 +63,10 @@ json simulation_json(const site::Simulation& simulation) {
       {"kernel", std::string(site::to_string(simulation.kernel))},
       {"h_over_dx", simulation.h_over_dx},
       {"shepard_interval", simulation.shepard_interval},
+      {"turbulence_closure", std::string(site::to_string(simulation.turbulence_closure))},
+      {"artificial_viscosity_alpha", simulation.artificial_viscosity_alpha
+                                         ? json(*simulation.artificial_viscosity_alpha)
+                                         : json(nullptr)},
   };
 }
 

@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
   const app::AccuracyCommands accuracy_commands(cli);
 
   app::RunRequest request;
-  std::string site_file, preset, out_dir, resume_dir;
-  double dx_m = 0.0, duration_s = 0.0, checkpoint_min = 0.0;
+  std::string site_file, preset, out_dir, resume_dir, closure;
+  double dx_m = 0.0, duration_s = 0.0, checkpoint_min = 0.0, alpha = 0.0;
   CLI::Option* site_option =
       run->add_option("SITE", site_file, "site file (YAML, docs/site-format.md)");
   const std::map<std::string, site::Preset> presets{{"quick", site::Preset::quick},
@@ -109,6 +109,14 @@ int main(int argc, char** argv) {
   CLI::Option* duration_option =
       run->add_option("--duration", duration_s, "simulated time, s; overrides the site's")
           ->check(CLI::PositiveNumber);
+  CLI::Option* closure_option =
+      run->add_option("--closure", closure,
+                      "turbulence closure: auto, on or off; overrides the site's")
+          ->check(CLI::IsMember({"auto", "on", "off"}));
+  CLI::Option* alpha_option =
+      run->add_option("--artificial-viscosity", alpha,
+                      "Monaghan alpha in [0, 1], 0 = off; overrides the site's")
+          ->check(CLI::Range(0.0, 1.0));
   run->add_option("--threads", request.threads, "OpenMP threads (default: OpenMP's choice)")
       ->check(CLI::PositiveNumber);
   CLI::Option* out_option =
@@ -117,7 +125,8 @@ int main(int argc, char** argv) {
       "--checkpoint-every", checkpoint_min,
       "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");
   run->add_option("--resume", resume_dir, "continue the stopped run in RUN_DIR from its checkpoint")
-      ->excludes(site_option, preset_option, dx_option, duration_option, out_option);
+      ->excludes(site_option, preset_option, dx_option, duration_option, closure_option,
+                 alpha_option, out_option);
   run->callback([&] {
     if (site_file.empty() && resume_dir.empty()) throw CLI::RequiredError("SITE or --resume");
   });
@@ -137,6 +146,8 @@ int main(int argc, char** argv) {
   if (*preset_option) request.preset = presets.at(preset);
   if (*dx_option) request.dx_m = dx_m;
   if (*duration_option) request.duration_s = duration_s;
+  if (*closure_option) request.closure = app::parse_closure(closure, "--closure");
+  if (*alpha_option) request.artificial_viscosity_alpha = alpha;
   if (*out_option) request.out_dir = out_dir;
   if (*checkpoint_option) request.checkpoint_interval_min = checkpoint_min;
   return run_command(request, resume_dir);

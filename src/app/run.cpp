@@ -85,8 +85,16 @@ void apply_overrides(const RunRequest& request, site::Simulation& simulation) {
     throw InputError(
         fmt::format("regularisation cap: must be positive, got {:g} Pa s", *request.eta_max_Pa_s));
   }
+  if (const std::optional<double>& alpha = request.artificial_viscosity_alpha;
+      alpha && !(*alpha >= 0.0 && *alpha <= 1.0)) {
+    throw InputError(fmt::format("--artificial-viscosity: must lie in [0, 1], got {:g}", *alpha));
+  }
   if (request.kernel) simulation.kernel = *request.kernel;
   if (request.h_over_dx) simulation.h_over_dx = *request.h_over_dx;
+  if (request.closure) simulation.turbulence_closure = *request.closure;
+  if (request.artificial_viscosity_alpha) {
+    simulation.artificial_viscosity_alpha = request.artificial_viscosity_alpha;
+  }
   if (request.duration_s) {
     simulation.duration_s = *request.duration_s;
     simulation.output_interval_s = std::min(simulation.output_interval_s, *request.duration_s);
@@ -320,6 +328,14 @@ scene::SceneOptions run_scene_options(const RunRequest& request) {
   scene::SceneOptions options;
   options.eta_max_Pa_s = request.eta_max_Pa_s;
   return options;
+}
+
+site::TurbulenceClosure parse_closure(const std::string& text, const char* option) {
+  for (std::size_t k = 0; k < site::kTurbulenceClosureNames.size(); ++k) {
+    if (site::kTurbulenceClosureNames[k] == text) return static_cast<site::TurbulenceClosure>(k);
+  }
+  throw InputError(fmt::format("{}: unknown value '{}'; use {}", option, text,
+                               fmt::join(site::kTurbulenceClosureNames, ", ")));
 }
 
 PreparedRun prepare_run(const RunRequest& request) {

@@ -41,12 +41,15 @@ class InputError : public std::runtime_error {
 
 struct RunRequest {
   std::filesystem::path site_file;
-  std::optional<site::Preset> preset;            // overrides the site's preset and dx_m
-  std::optional<double> dx_m;                    // overrides the preset and the site's dx_m, m
-  std::optional<double> duration_s;              // overrides the site's duration, s
-  std::optional<site::Kernel> kernel;            // overrides the site's kernel
-  std::optional<double> h_over_dx;               // overrides the site's h/dx, in [1, 3]
-  std::optional<double> eta_max_Pa_s;            // regularisation cap; default docs/scenes.md
+  std::optional<site::Preset> preset;              // overrides the site's preset and dx_m
+  std::optional<double> dx_m;                      // overrides the preset and the site's dx_m, m
+  std::optional<double> duration_s;                // overrides the site's duration, s
+  std::optional<site::Kernel> kernel;              // overrides the site's kernel
+  std::optional<double> h_over_dx;                 // overrides the site's h/dx, in [1, 3]
+  std::optional<double> eta_max_Pa_s;              // regularisation cap; default docs/scenes.md
+  std::optional<site::TurbulenceClosure> closure;  // overrides the site's turbulence_closure
+  // Overrides the site's artificial_viscosity_alpha, in [0, 1]; 0 = off.
+  std::optional<double> artificial_viscosity_alpha;
   int threads = 0;                               // OpenMP threads; 0 = the OpenMP default
   std::optional<std::filesystem::path> out_dir;  // default: runs/<site>-<preset>
   // Wall-clock minutes between checkpoints; 0 = none (a signal still writes one). Default
@@ -74,13 +77,18 @@ struct PreparedRun {
 // The scene options the request asks for (the regularisation cap).
 scene::SceneOptions run_scene_options(const RunRequest& request);
 
+// `auto`, `on` or `off` as given to `option` (--closure); throws InputError naming the option
+// and the accepted values otherwise.
+site::TurbulenceClosure parse_closure(const std::string& text, const char* option);
+
 // Reads and checks the site, applies the overrides, resolves the material and builds the scene.
 // Throws site::SiteError for a bad site file and InputError for bad options; writes nothing.
 PreparedRun prepare_run(const RunRequest& request);
 
 // The run stopped in `run_dir`, to be continued from its checkpoint (docs/running.md): the site
-// is read from the run directory's copy `site.yaml`, with the overrides the run was started with.
-// Of `overrides` only threads and checkpoint_interval_min count. Throws InputError when the
+// is read from the run directory's copy `site.yaml`, with the overrides the run was started with
+// (physics included: kernel, h/dx, regularisation cap, closure, artificial viscosity). Of
+// `overrides` only threads and checkpoint_interval_min count. Throws InputError when the
 // directory holds no usable checkpoint or a complete run; writes nothing.
 PreparedRun prepare_resume(const std::filesystem::path& run_dir, const RunRequest& overrides);
 

@@ -18,15 +18,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string group_name(std::string_view kernel, double h_over_dx, double eta_max_Pa_s) {
-  return fmt::format("{}, h/dx {:g}, eta_max {:.4g} Pa s", kernel, h_over_dx, eta_max_Pa_s);
-}
-
 std::string rung_label(const StudyRequest& study, const RunRequest& rung) {
   std::string label = fmt::format("dx{:g}", *rung.dx_m);
   if (!study.kernels.empty()) label += fmt::format("-{}", site::to_string(*rung.kernel));
   if (!study.h_over_dx.empty()) label += fmt::format("-h{:g}", *rung.h_over_dx);
   if (!study.eta_max_Pa_s.empty()) label += fmt::format("-etamax{:g}", *rung.eta_max_Pa_s);
+  if (!study.closures.empty()) label += fmt::format("-closure-{}", site::to_string(*rung.closure));
   return label;
 }
 
@@ -124,25 +121,53 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
   unique(study.kernels, "--kernel");
   unique(study.h_over_dx, "--h-over-dx");
   unique(study.eta_max_Pa_s, "--regularisation");
+  unique(study.closures, "--closure");
   std::vector<RunRequest> rungs;
   for (const auto& kernel : or_unset(study.kernels)) {
     for (const auto& h : or_unset(study.h_over_dx)) {
       for (const auto& eta : or_unset(study.eta_max_Pa_s)) {
-        for (double d : dx) {
-          RunRequest r;
-          r.site_file = study.site_file;
-          r.dx_m = d;
-          r.kernel = kernel;
-          r.h_over_dx = h;
-          r.eta_max_Pa_s = eta;
-          r.duration_s = study.duration_s;
-          r.threads = study.threads;
-          rungs.push_back(r);
+        for (const auto& closure : or_unset(study.closures)) {
+          for (double d : dx) {
+            RunRequest r;
+            r.site_file = study.site_file;
+            r.dx_m = d;
+            r.kernel = kernel;
+            r.h_over_dx = h;
+            r.eta_max_Pa_s = eta;
+            r.closure = closure;
+            r.duration_s = study.duration_s;
+            r.threads = study.threads;
+            r.out_dir = study.out_dir / rung_label(study, r);
+            rungs.push_back(r);
+          }
         }
       }
     }
   }
   return rungs;
+}
+
+void hold_caps_within_groups(const StudyRequest& request, std::vector<RunRequest>& rungs) {
+  // The default cap shrinks with h (docs/scenes.md), and a ladder that let it change would
+  // compare plug stiffness as well as resolution. The finest rung's cap is the smallest, so no
+  // rung's viscous step limit falls below its acoustic one.
+  const std::size_t per_group = request.dx_m.size();
+  for (std::size_t first = 0; first + per_group <= rungs.size(); first += per_group) {
+    RunRequest& finest = rungs[first + per_group - 1];
+    if (finest.eta_max_Pa_s) continue;
+    const double cap = prepare_run(finest).scene.settings.eta_max_Pa_s;
+    for (std::size_t k = first; k < first + per_group; ++k) rungs[k].eta_max_Pa_s = cap;
+  }
+}
+
+std::string study_group_name(const StudyRequest& request, const PreparedRun& rung) {
+  const site::Simulation& sim = rung.site.simulation;
+  std::string name = fmt::format("{}, h/dx {:g}, eta_max {:.4g} Pa s", site::to_string(sim.kernel),
+                                 sim.h_over_dx, rung.scene.settings.eta_max_Pa_s);
+  if (!request.closures.empty()) {
+    name += fmt::format(", closure {}", site::to_string(sim.turbulence_closure));
+  }
+  return name;
 }
 
 StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
@@ -155,25 +180,15 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
         dir.string()));
   }
   // Without --regularisation every rung of a group runs with the default cap of its finest
-  // spacing: the default shrinks with h (docs/scenes.md), and a ladder that let it change would
-  // compare plug stiffness as well as resolution. The finest rung's cap is the smallest, so no
-  // rung's viscous step limit falls below its acoustic one.
-  const std::size_t per_group = request.dx_m.size();
-  for (std::size_t first = 0; first < rungs.size(); first += per_group) {
-    RunRequest& finest = rungs[first + per_group - 1];
-    if (finest.eta_max_Pa_s) continue;
-    const double cap = prepare_run(finest).scene.settings.eta_max_Pa_s;
-    for (std::size_t k = first; k < first + per_group; ++k) rungs[k].eta_max_Pa_s = cap;
-  }
+  // spacing.
+  hold_caps_within_groups(request, rungs);
   // Every rung is set up once before anything runs, so a bad value stops the study at once.
   std::vector<std::string> labels;
   StudyOutcome outcome;
   StudyTable& table = outcome.table;
-  for (RunRequest& r : rungs) {
-    const std::string label = rung_label(request, r);
-    r.out_dir = dir / label;
+  for (const RunRequest& r : rungs) {
     const PreparedRun prepared = prepare_run(r);
-    labels.push_back(label);
+    labels.push_back(r.out_dir->filename().string());
     table.site = prepared.site.name;
     table.duration_s = prepared.site.simulation.duration_s;
   }
@@ -201,7 +216,7 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     run.kernel = std::string(site::to_string(sim.kernel));
     run.h_over_dx = sim.h_over_dx;
     run.eta_max_Pa_s = prepared.scene.settings.eta_max_Pa_s;
-    run.group = group_name(run.kernel, run.h_over_dx, *run.eta_max_Pa_s);
+    run.group = study_group_name(request, prepared);
     run.dx_m = sim.dx_m;
     run.fluid = prepared.scene.particles.count(sph::Kind::fluid);
     run.boundary = prepared.scene.particles.count(sph::Kind::boundary);

@@ -1,8 +1,8 @@
 #pragma once
 // `pierflow study` (docs/accuracy.md): a ladder of runs of one site over spacings (and,
-// optionally, kernels, h/dx and regularisation caps), each a normal run directory, and a table
-// of what each figure does as the spacing shrinks: the change against the finest run and, for a
-// monotone sequence of three or more, the Richardson-extrapolated value and observed order
+// optionally, kernels, h/dx, regularisation caps and closures), each a normal run directory, and a
+// table of what each figure does as the spacing shrinks: the change against the finest run and, for
+// a monotone sequence of three or more, the Richardson-extrapolated value and observed order
 // (richardson.hpp).
 #include <atomic>
 #include <filesystem>
@@ -19,10 +19,11 @@ namespace pierflow::app {
 
 struct StudyRequest {
   std::filesystem::path site_file;
-  std::vector<double> dx_m;           // at least 2
-  std::vector<site::Kernel> kernels;  // empty: the site's
-  std::vector<double> h_over_dx;      // empty: the site's
-  std::vector<double> eta_max_Pa_s;   // empty: the default cap
+  std::vector<double> dx_m;                       // at least 2
+  std::vector<site::Kernel> kernels;              // empty: the site's
+  std::vector<double> h_over_dx;                  // empty: the site's
+  std::vector<double> eta_max_Pa_s;               // empty: the default cap
+  std::vector<site::TurbulenceClosure> closures;  // empty: the site's
   std::optional<double> duration_s;
   int threads = 0;
   std::filesystem::path out_dir;
@@ -30,7 +31,7 @@ struct StudyRequest {
 
 // One finished (or failed) rung.
 struct StudyRun {
-  // The settings other than dx, "cubic-spline, h/dx 1.3, eta_max 318.2 Pa s".
+  // The settings other than dx, "cubic-spline, h/dx 1.3, eta_max 318.2 Pa s" (study_group_name).
   std::string group;
   std::string kernel;
   double h_over_dx = 0.0;
@@ -78,9 +79,19 @@ struct ErrorReference {
 std::optional<ErrorReference> error_reference(const StudyConvergence& c);
 
 // The runs of the ladder, in order: every combination of the settings, coarse to fine within
-// each group. Throws InputError for a ladder that cannot be run (fewer than 2 spacings, a
-// repeated spacing, a bad value).
+// each group, each with its run directory out_dir/<label> (`dx0.04`, `dx0.04-wendland-c2-h1.5`,
+// ... naming the settings that were given). Throws InputError for a ladder that cannot be run
+// (fewer than 2 spacings, a repeated spacing, a bad value).
 std::vector<RunRequest> study_rungs(const StudyRequest& request);
+
+// Without --regularisation, sets the cap of every rung of a group (`rungs` as study_rungs gives
+// them) to the default cap of the group's finest spacing (docs/accuracy.md). Builds the scene of
+// each group's finest rung; writes nothing.
+void hold_caps_within_groups(const StudyRequest& request, std::vector<RunRequest>& rungs);
+
+// The group of a prepared rung: its settings other than dx, "cubic-spline, h/dx 1.3, eta_max
+// 318.2 Pa s", with ", closure on" (auto, off) when the study compares closures.
+std::string study_group_name(const StudyRequest& request, const PreparedRun& rung);
 
 struct StudyControl {
   std::ostream* out = nullptr;       // each run's plan and outcome; nullptr = silent

@@ -20,7 +20,9 @@ void check(const SceneOptions& o) {
   };
   require(!o.dx_m || *o.dx_m > 0.0, "the particle spacing dx must be positive");
   require(o.wall_layers >= 1 && o.pier_layers >= 1, "boundaries need at least one layer");
-  require(o.artificial_viscosity_alpha >= 0.0, "artificial viscosity alpha must not be negative");
+  require(!o.artificial_viscosity_alpha || (std::isfinite(*o.artificial_viscosity_alpha) &&
+                                            *o.artificial_viscosity_alpha >= 0.0),
+          "artificial viscosity alpha must be finite and not negative");
   require(!o.papanastasiou_m_s || *o.papanastasiou_m_s > 0.0,
           "the Papanastasiou exponent must be positive");
   require(!o.eta_max_Pa_s || *o.eta_max_Pa_s > 0.0, "the viscosity cap must be positive");
@@ -42,8 +44,30 @@ std::string group_list(const std::vector<std::uint16_t>& groups) {
   return out;
 }
 
+// The closure and the artificial viscosity as asked for, by the scene options or else by the
+// site (its file or the command-line overrides applied to it).
+struct Requests {
+  site::TurbulenceClosure closure = site::TurbulenceClosure::automatic;
+  std::string closure_by;
+  std::optional<double> alpha;  // unset: the scene's choice
+  std::string alpha_by;
+};
+
+Requests requests_of(const site::Simulation& sim, const SceneOptions& o) {
+  Requests r;
+  r.closure = o.closure.value_or(sim.turbulence_closure);
+  r.closure_by = o.closure ? "the scene options"
+                           : "the site's simulation.turbulence_closure (site file or command line)";
+  r.alpha =
+      o.artificial_viscosity_alpha ? o.artificial_viscosity_alpha : sim.artificial_viscosity_alpha;
+  r.alpha_by = o.artificial_viscosity_alpha ? "the scene options"
+                                            : "the site's simulation.artificial_viscosity_alpha "
+                                              "(site file or command line)";
+  return r;
+}
+
 std::string closure_reason(const sph::SolverSettings& s, const RegimeEstimate& re,
-                           ClosureMode mode) {
+                           const Requests& asked) {
   const std::string estimate = fmt::format(
       "estimated Re = v0 rho L0 / eta_b = {:.3g} (MODEL.md eq. 24; v0 = {:.3g} m/s free fall, "
       "L0 = {:.3g} m Ritter depth, eta_b = {:g} Pa s)",
@@ -51,21 +75,21 @@ std::string closure_reason(const sph::SolverSettings& s, const RegimeEstimate& r
   const std::string model = fmt::format(
       "Smagorinsky eddy viscosity (C_s dx)^2 |S| with C_s = {:g} (Dalrymple & Rogers 2006)",
       s.smagorinsky_cs > 0.0 ? s.smagorinsky_cs : kSmagorinskyConstant);
-  switch (mode) {
-    case ClosureMode::on:
-      return "requested on: " + model + "; " + estimate;
-    case ClosureMode::off:
-      return "requested off; " + estimate;
-    case ClosureMode::automatic:
+  switch (asked.closure) {
+    case site::TurbulenceClosure::on:
+      return fmt::format("requested on by {}: {}; {}", asked.closure_by, model, estimate);
+    case site::TurbulenceClosure::off:
+      return fmt::format("requested off by {}; {}", asked.closure_by, estimate);
+    case site::TurbulenceClosure::automatic:
       break;
   }
   if (s.smagorinsky_cs > 0.0)
     return fmt::format(
-        "{} exceeds the lower critical {:g} (MODEL.md §7): the laminar model "
+        "auto: {} exceeds the lower critical {:g} (MODEL.md §7): the laminar model "
         "under-dissipates, so the run adds the {}",
         estimate, kLowerCriticalReynolds, model);
   return fmt::format(
-      "{} is below the lower critical {:g} (MODEL.md §7): laminar, the Bingham "
+      "auto: {} is below the lower critical {:g} (MODEL.md §7): laminar, the Bingham "
       "model holds without a closure",
       estimate, kLowerCriticalReynolds);
 }
@@ -86,9 +110,41 @@ bool needs_noise_damping(const sph::SolverSettings& s) {
          s.eta_b_Pa_s / s.rho0_kg_m3 < artificial_kinematic_viscosity(s, kNoiseDampingAlpha);
 }
 
+std::string artificial_viscosity_reason(const sph::SolverSettings& s, const Requests& asked) {
+  const double nu = s.eta_b_Pa_s / s.rho0_kg_m3;
+  const double alpha = s.artificial_viscosity_alpha;
+  if (asked.alpha && alpha > 0.0) {
+    return fmt::format("requested by {}: Monaghan (1992) alpha = {:g}", asked.alpha_by, alpha);
+  }
+  if (asked.alpha && needs_noise_damping(s)) {
+    return fmt::format(
+        "explicitly off (alpha = 0) by {}: the material has no yield stress and its kinematic "
+        "viscosity {:.3g} m^2/s is below the alpha h c0 / 10 = {:.3g} m^2/s of alpha = {:g}, so "
+        "the acoustic noise of weak compressibility is then undamped and a still free surface "
+        "slowly gains energy (docs/stability.md, the hydrostatic hold)",
+        asked.alpha_by, nu, artificial_kinematic_viscosity(s, kNoiseDampingAlpha),
+        kNoiseDampingAlpha);
+  }
+  if (asked.alpha) {
+    return fmt::format(
+        "explicitly off (alpha = 0) by {}: the physical viscosity of the material dissipates "
+        "(MODEL.md §1 has no artificial term)",
+        asked.alpha_by);
+  }
+  if (alpha > 0.0) {
+    return fmt::format(
+        "near-inviscid rule: Monaghan (1992) alpha = {:g} damps the acoustic noise: the material "
+        "has no yield stress and its kinematic viscosity {:.3g} m^2/s is below the alpha h c0 / "
+        "10 = {:.3g} m^2/s of that term (docs/scenes.md)",
+        alpha, nu, artificial_kinematic_viscosity(s, alpha));
+  }
+  return "not requested: the physical viscosity of the material dissipates (MODEL.md §1 has no "
+         "artificial term)";
+}
+
 std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
-                                           const detail::Layout& layout, bool av_requested,
-                                           const RegimeEstimate& regime, ClosureMode closure) {
+                                           const detail::Layout& layout, const Requests& asked,
+                                           const RegimeEstimate& regime) {
   std::vector<EffectDecision> out;
   out.push_back(
       {"viscous_stress",
@@ -110,25 +166,9 @@ std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
                              "(MODEL.md §3): D_r = {:.4g} m/s^2, l0 = dx = {:g} m",
                              layout.floor_description, group_list(layout.floor_groups),
                              s.repulsion_D_m_s2, s.repulsion_l0_m)});
-  const bool av = s.artificial_viscosity_alpha > 0.0;
-  std::string av_reason;
-  if (av_requested) {
-    av_reason =
-        fmt::format("requested: Monaghan (1992) alpha = {:g}", s.artificial_viscosity_alpha);
-  } else if (av) {
-    av_reason = fmt::format(
-        "Monaghan (1992) alpha = {:g} damps the acoustic noise: the material has no yield stress "
-        "and its kinematic viscosity {:.3g} m^2/s is below the alpha h c0 / 10 = {:.3g} m^2/s of "
-        "that term (docs/scenes.md)",
-        s.artificial_viscosity_alpha, s.eta_b_Pa_s / s.rho0_kg_m3,
-        artificial_kinematic_viscosity(s, s.artificial_viscosity_alpha));
-  } else {
-    av_reason =
-        "not requested: the physical viscosity of the material dissipates (MODEL.md §1 has no "
-        "artificial term)";
-  }
-  out.push_back({"artificial_viscosity", av, av_reason});
-  out.push_back({"turbulence_closure", s.smagorinsky_cs > 0.0, closure_reason(s, regime, closure)});
+  out.push_back({"artificial_viscosity", s.artificial_viscosity_alpha > 0.0,
+                 artificial_viscosity_reason(s, asked)});
+  out.push_back({"turbulence_closure", s.smagorinsky_cs > 0.0, closure_reason(s, regime, asked)});
   const std::size_t n = layout.piers.size();
   out.push_back({"pier_probes", n > 0,
                  n > 0 ? fmt::format("{} pier{}: force (eq. 22) and impact velocity (eq. 23) at "
@@ -155,6 +195,11 @@ double default_eta_max_Pa_s(const sph::SolverSettings& s) {
 Scene build_scene(const site::Site& site, const material::ResolvedMaterial& material,
                   const SceneOptions& options) {
   check(options);
+  const Requests asked = requests_of(site.simulation, options);
+  if (asked.alpha && !(std::isfinite(*asked.alpha) && *asked.alpha >= 0.0)) {
+    throw std::invalid_argument(
+        "the site's artificial viscosity alpha must be finite and not negative");
+  }
   const double dx = options.dx_m.value_or(site.simulation.dx_m);
   detail::Layout layout =
       site.scene_type() == site::SceneType::flume
@@ -182,10 +227,8 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
   if (s.eta_max_Pa_s < s.eta_b_Pa_s) {
     throw std::invalid_argument("the viscosity cap eta_max must not be below eta_b");
   }
-  s.artificial_viscosity_alpha = options.artificial_viscosity_alpha;
-  if (s.artificial_viscosity_alpha == 0.0 && needs_noise_damping(s)) {
-    s.artificial_viscosity_alpha = kNoiseDampingAlpha;
-  }
+  s.artificial_viscosity_alpha =
+      asked.alpha.value_or(needs_noise_damping(s) ? kNoiseDampingAlpha : 0.0);
   // Eq. 19 as a weak backstop: D_r = g H / (2 dx) (docs/scenes.md).
   s.repulsion_D_m_s2 = 0.5 * g * layout.drop_height_m / dx;
   s.repulsion_l0_m = dx;
@@ -202,9 +245,9 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
   scene.regime.reynolds = s.eta_b_Pa_s > 0.0 ? scene.regime.speed_m_s * s.rho0_kg_m3 *
                                                    scene.regime.depth_m / s.eta_b_Pa_s
                                              : std::numeric_limits<double>::infinity();
-  const bool closure =
-      options.closure == ClosureMode::on ||
-      (options.closure == ClosureMode::automatic && scene.regime.reynolds > kLowerCriticalReynolds);
+  const bool closure = asked.closure == site::TurbulenceClosure::on ||
+                       (asked.closure == site::TurbulenceClosure::automatic &&
+                        scene.regime.reynolds > kLowerCriticalReynolds);
   s.smagorinsky_cs = closure ? kSmagorinskyConstant : 0.0;
 
   sph::ParticleSet& p = scene.particles;
@@ -230,8 +273,7 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
   }
 
   scene.piers = layout.piers;
-  scene.effects = decide_effects(s, layout, options.artificial_viscosity_alpha > 0.0, scene.regime,
-                                 options.closure);
+  scene.effects = decide_effects(s, layout, asked, scene.regime);
   scene.group_names = layout.group_names;
   scene.platform_lo_m = layout.platform_lo;
   scene.platform_hi_m = layout.platform_hi;

@@ -194,6 +194,14 @@ std::vector<KeySpec> build_table() {
               "(0, duration_s]"}),
       choice("simulation.kernel", kKernelNames, std::string(to_string(sim.kernel))),
       number({"simulation.h_over_dx", "", sim.h_over_dx, closed(1.0, 3.0)}),
+      choice("simulation.turbulence_closure", kTurbulenceClosureNames,
+             std::string(to_string(sim.turbulence_closure))),
+      number({"simulation.artificial_viscosity_alpha",
+              "",
+              {},
+              closed(0.0, 1.0),
+              {},
+              "the scene's choice"}),
   };
   return keys;
 }

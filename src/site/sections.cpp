@@ -249,6 +249,9 @@ void read_simulation(MapReader& r, Site& site, Diagnostics& diagnostics) {
   }
   s.kernel = r.choice<Kernel>("kernel", kKernelNames).value_or(preset.kernel);
   s.h_over_dx = r.number("h_over_dx").value_or(preset.h_over_dx);
+  s.turbulence_closure = r.choice<TurbulenceClosure>("turbulence_closure", kTurbulenceClosureNames)
+                             .value_or(s.turbulence_closure);
+  s.artificial_viscosity_alpha = r.number("artificial_viscosity_alpha");
   r.finish("", "");
 }
 

@@ -67,6 +67,9 @@ std::string_view to_string(Preset preset) {
 std::string_view to_string(Kernel kernel) {
   return kKernelNames[static_cast<int>(kernel)];
 }
+std::string_view to_string(TurbulenceClosure closure) {
+  return kTurbulenceClosureNames[static_cast<int>(closure)];
+}
 
 std::string to_string(const Diagnostic& d) {
   std::string out = d.file;

@@ -199,5 +199,10 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   // --resume takes no site and no other override.
   EXPECT_EQ(run_program("run '" + kSite.string() + "' --resume done", scratch), 2);
   EXPECT_EQ(run_program("run --resume done --dx 0.02", scratch), 2);
+  EXPECT_EQ(run_program("run --resume done --closure on", scratch), 2);
+  EXPECT_NE(report::read_file(scratch / "stderr.txt").find("--closure"), std::string::npos);
+  EXPECT_EQ(run_program("run --resume done --artificial-viscosity 0", scratch), 2);
+  EXPECT_NE(report::read_file(scratch / "stderr.txt").find("--artificial-viscosity"),
+            std::string::npos);
   EXPECT_EQ(run_program("run", scratch), 2);
 }

@@ -28,6 +28,11 @@ app::RunCheckpoint numbered(long n, std::size_t state_bytes = 4096) {
   c.request.site_file = "sites/flume-case4.yaml";
   c.request.preset = site::Preset::quick;
   c.request.duration_s = 0.5;
+  c.request.kernel = site::Kernel::wendland_c2;
+  c.request.h_over_dx = 1.5;
+  c.request.eta_max_Pa_s = 400.0;
+  c.request.closure = site::TurbulenceClosure::off;
+  c.request.artificial_viscosity_alpha = 0.0;
   c.request.threads = 2;
   c.steps = n;
   c.time_s = 1e-4 * static_cast<double>(n);
@@ -47,6 +52,11 @@ void expect_same(const app::RunCheckpoint& a, const app::RunCheckpoint& b) {
   EXPECT_EQ(a.request.preset, b.request.preset);
   EXPECT_EQ(a.request.dx_m, b.request.dx_m);
   EXPECT_EQ(a.request.duration_s, b.request.duration_s);
+  EXPECT_EQ(a.request.kernel, b.request.kernel);
+  EXPECT_EQ(a.request.h_over_dx, b.request.h_over_dx);
+  EXPECT_EQ(a.request.eta_max_Pa_s, b.request.eta_max_Pa_s);
+  EXPECT_EQ(a.request.closure, b.request.closure);
+  EXPECT_EQ(a.request.artificial_viscosity_alpha, b.request.artificial_viscosity_alpha);
   EXPECT_EQ(a.request.threads, b.request.threads);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.time_s, b.time_s);
@@ -86,11 +96,15 @@ TEST(RunCheckpoint, ReadsBackWhatWasWritten) {
   no_piers.sampler.reset();
   no_piers.request.preset.reset();
   no_piers.request.dx_m = 0.025;
+  no_piers.request.closure = site::TurbulenceClosure::on;
+  no_piers.request.artificial_viscosity_alpha.reset();
   app::write_checkpoint(dir.path(), no_piers);
   const app::RunCheckpoint back = app::read_checkpoint(dir / app::kCheckpointFile);
   EXPECT_FALSE(back.sampler.has_value());
   EXPECT_FALSE(back.request.preset.has_value());
   EXPECT_EQ(back.request.dx_m, 0.025);
+  EXPECT_EQ(back.request.closure, site::TurbulenceClosure::on);
+  EXPECT_FALSE(back.request.artificial_viscosity_alpha.has_value());
 }
 
 TEST(RunCheckpoint, RefusesDamagedFiles) {

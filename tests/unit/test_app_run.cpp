@@ -124,6 +124,84 @@ TEST(AppRun, RejectsBadOptions) {
   EXPECT_THROW(app::prepare_run(request), site::SiteError);
 }
 
+// --closure and --artificial-viscosity go onto the site's simulation settings and win over its
+// keys; the scene's reasons then name the site's settings, and parameters.json records them.
+TEST(AppRun, EffectOverridesWinOverTheSiteKeys) {
+  ScratchDir dir;
+  const fs::path site_file = dir / "keys.yaml";
+  report::write_file_atomic(site_file, report::read_file(kSite) +
+                                           "  turbulence_closure: off\n"
+                                           "  artificial_viscosity_alpha: 0\n");
+  auto effect = [](const app::PreparedRun& run, const std::string& name) {
+    for (const scene::EffectDecision& e : run.scene.effects)
+      if (e.name == name) return e;
+    ADD_FAILURE() << "no decision " << name;
+    return scene::EffectDecision{};
+  };
+  app::RunRequest request = tiny_tank();
+  request.site_file = site_file;
+  const app::PreparedRun keys = app::prepare_run(request);
+  EXPECT_EQ(keys.site.simulation.turbulence_closure, site::TurbulenceClosure::off);
+  EXPECT_EQ(keys.scene.settings.smagorinsky_cs, 0.0);
+  EXPECT_EQ(keys.scene.settings.artificial_viscosity_alpha, 0.0);
+  EXPECT_EQ(effect(keys, "turbulence_closure").reason.rfind("requested off", 0), 0u);
+  EXPECT_EQ(effect(keys, "artificial_viscosity").reason.rfind("explicitly off", 0), 0u);
+
+  request.closure = site::TurbulenceClosure::on;
+  request.artificial_viscosity_alpha = 0.05;
+  request.out_dir = dir / "run";
+  request.duration_s = 0.002;
+  const app::PreparedRun overridden = app::prepare_run(request);
+  EXPECT_EQ(overridden.site.simulation.turbulence_closure, site::TurbulenceClosure::on);
+  EXPECT_EQ(overridden.site.simulation.artificial_viscosity_alpha, 0.05);
+  EXPECT_EQ(overridden.scene.settings.smagorinsky_cs, scene::kSmagorinskyConstant);
+  EXPECT_EQ(overridden.scene.settings.artificial_viscosity_alpha, 0.05);
+  const std::string closure = effect(overridden, "turbulence_closure").reason;
+  EXPECT_EQ(closure.rfind("requested on by the site's simulation.turbulence_closure (site file or "
+                          "command line)",
+                          0),
+            0u)
+      << closure;
+  EXPECT_TRUE(effect(overridden, "artificial_viscosity").on);
+
+  // auto from the command line undoes the site's off: the tiny tank's estimate decides.
+  request.closure = site::TurbulenceClosure::automatic;
+  const app::PreparedRun automatic = app::prepare_run(request);
+  EXPECT_EQ(effect(automatic, "turbulence_closure").reason.rfind("auto: ", 0), 0u);
+  EXPECT_EQ(automatic.scene.settings.smagorinsky_cs > 0.0,
+            automatic.scene.regime.reynolds > scene::kLowerCriticalReynolds);
+
+  ASSERT_EQ(app::execute_run(overridden, {}).status, app::RunStatus::complete);
+  const nlohmann::json parameters = report::read_json_file(overridden.run_dir / "parameters.json");
+  EXPECT_EQ(parameters["site"]["simulation"]["turbulence_closure"], "on");
+  EXPECT_EQ(parameters["site"]["simulation"]["artificial_viscosity_alpha"], 0.05);
+  const nlohmann::json summary = report::read_json_file(overridden.run_dir / "summary.json");
+  bool listed = false;
+  for (const nlohmann::json& e : summary["effects"]) {
+    if (e["name"] != "turbulence_closure") continue;
+    listed = true;
+    EXPECT_EQ(e["on"], true);
+    EXPECT_EQ(e["reason"].get<std::string>().rfind("requested on", 0), 0u);
+  }
+  EXPECT_TRUE(listed);
+}
+
+TEST(AppRun, RejectsBadEffectOverrides) {
+  for (double alpha : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    app::RunRequest request = tiny_tank();
+    request.artificial_viscosity_alpha = alpha;
+    EXPECT_THROW(app::prepare_run(request), app::InputError) << alpha;
+  }
+  EXPECT_EQ(app::parse_closure("off", "--closure"), site::TurbulenceClosure::off);
+  EXPECT_EQ(app::parse_closure("auto", "--closure"), site::TurbulenceClosure::automatic);
+  try {
+    app::parse_closure("sometimes", "--closure");
+    ADD_FAILURE() << "accepted";
+  } catch (const app::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--closure: unknown value 'sometimes'; use auto, on, off");
+  }
+}
+
 TEST(AppRun, RefusesADirectoryThatIsNotARun) {
   ScratchDir dir;
   report::write_file_atomic(dir / "notes.txt", "mine\n");

@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "pierflow/material/material.hpp"
 #include "pierflow/scene/scene.hpp"
@@ -170,8 +173,66 @@ TEST(FlumeOptions, ClosureFollowsTheReynoldsNumber) {
   EXPECT_FALSE(pierflow::sph::EffectSet::from(s4.settings).turbulence_closure);
 
   ps::SceneOptions off = spacing(0.04), on = spacing(0.04);
-  off.closure = ps::ClosureMode::off;
-  on.closure = ps::ClosureMode::on;
+  off.closure = pierflow::site::TurbulenceClosure::off;
+  on.closure = pierflow::site::TurbulenceClosure::on;
   EXPECT_FALSE(closure(ps::build_scene(dilute.site, dilute.material, off)));
   EXPECT_TRUE(closure(ps::build_scene(viscous.site, viscous.material, on)));
+}
+
+// The site key simulation.turbulence_closure, appended to the study cases' files: `auto` takes
+// the closure for case 1 and not for case 4, `on` and `off` force it either way, the reason says
+// which, and a scene option overrides the key.
+TEST(FlumeOptions, SiteKeyChoosesTheClosure) {
+  namespace site = pierflow::site;
+  auto file_text = [](const std::string& file) {
+    std::ifstream in(std::string(PIERFLOW_SOURCE_DIR "/sites/") + file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  auto closure = [](const ps::Scene& scene) {
+    for (const ps::EffectDecision& e : scene.effects)
+      if (e.name == "turbulence_closure") return e;
+    ADD_FAILURE() << "no turbulence_closure decision";
+    return ps::EffectDecision{};
+  };
+  struct Expected {
+    const char* file;
+    bool automatic_on;
+  };
+  for (const Expected& c :
+       {Expected{"flume-case1.yaml", true}, Expected{"flume-case4.yaml", false}}) {
+    const std::string text = file_text(c.file);
+    ASSERT_FALSE(text.empty()) << c.file;
+    for (std::size_t k = 0; k < site::kTurbulenceClosureNames.size(); ++k) {
+      const std::string name(site::kTurbulenceClosureNames[k]);
+      SCOPED_TRACE(std::string(c.file) + ", turbulence_closure: " + name);
+      // `simulation:` is the last section of both files.
+      const site::Site st = site::parse_site(text + "  turbulence_closure: " + name + "\n", c.file);
+      const auto mode = static_cast<site::TurbulenceClosure>(k);
+      ASSERT_EQ(st.simulation.turbulence_closure, mode);
+      const ps::Scene scene =
+          ps::build_scene(st, pierflow::material::resolve_material(st.debris), spacing(0.04));
+      const bool on = mode == site::TurbulenceClosure::automatic
+                          ? c.automatic_on
+                          : mode == site::TurbulenceClosure::on;
+      EXPECT_EQ(scene.settings.smagorinsky_cs, on ? ps::kSmagorinskyConstant : 0.0);
+      const ps::EffectDecision d = closure(scene);
+      EXPECT_EQ(d.on, on);
+      const std::string start =
+          mode == site::TurbulenceClosure::automatic
+              ? "auto: estimated Re"
+              : "requested " + name + " by the site's simulation.turbulence_closure";
+      EXPECT_EQ(d.reason.rfind(start, 0), 0u) << d.reason;
+    }
+  }
+  const site::Site off =
+      site::parse_site(file_text("flume-case1.yaml") + "  turbulence_closure: off\n", "case1");
+  ps::SceneOptions forced = spacing(0.04);
+  forced.closure = site::TurbulenceClosure::on;
+  const ps::Scene scene =
+      ps::build_scene(off, pierflow::material::resolve_material(off.debris), forced);
+  EXPECT_EQ(scene.settings.smagorinsky_cs, ps::kSmagorinskyConstant);
+  EXPECT_EQ(closure(scene).reason.rfind("requested on by the scene options", 0), 0u)
+      << closure(scene).reason;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "pierflow/material/material.hpp"
@@ -164,7 +165,7 @@ TEST(TankScene, YieldStressFollowsTheMaterial) {
 // damps the acoustic noise (docs/scenes.md); the mapped water (mu = 0.08), a viscous Newtonian
 // material, and an explicit request do not get the rule's value.
 TEST(TankScene, NearInviscidNewtonianMaterialGetsNoiseDamping) {
-  auto scene_of = [](const std::string& debris, double alpha = 0.0) {
+  auto scene_of = [](const std::string& debris, std::optional<double> alpha = std::nullopt) {
     const std::string yaml = "site: {name: w}\ndebris: " + debris +
                              "\nscene: {type: tank, tank_length_m: 0.6, tank_width_m: 0.2, "
                              "tank_height_m: 0.3, column_length_m: 0.15, column_height_m: 0.15}\n"
@@ -198,4 +199,65 @@ TEST(TankScene, NearInviscidNewtonianMaterialGetsNoiseDamping) {
       scene_of("{class: low-viscous, unit_weight_kN_m3: 9.81, friction: 0}", 0.1);
   EXPECT_EQ(asked.settings.artificial_viscosity_alpha, 0.1);
   EXPECT_EQ(decision(asked).reason.rfind("requested", 0), 0u);
+}
+
+// The site key simulation.artificial_viscosity_alpha: 0 turns the near-inviscid rule's damping
+// off (and the reason says that the noise is then undamped), a value is used as given, and a
+// scene option overrides the key.
+TEST(TankScene, SiteKeySetsTheArtificialViscosity) {
+  auto scene_of = [](const std::string& debris, const std::string& alpha_key,
+                     const ps::SceneOptions& options = {}) {
+    const std::string yaml = "site: {name: w}\ndebris: " + debris +
+                             "\nscene: {type: tank, tank_length_m: 0.6, tank_width_m: 0.2, "
+                             "tank_height_m: 0.3, column_length_m: 0.15, column_height_m: 0.15}\n"
+                             "simulation: {dx_m: 0.02" +
+                             alpha_key + "}\n";
+    const pierflow::site::Site site = pierflow::site::parse_site(yaml, "w.yaml");
+    return ps::build_scene(site, pierflow::material::resolve_material(site.debris), options);
+  };
+  auto decision = [](const ps::Scene& s) {
+    for (const ps::EffectDecision& e : s.effects) {
+      if (e.name == "artificial_viscosity") return e;
+    }
+    ADD_FAILURE() << "no artificial_viscosity decision";
+    return ps::EffectDecision{};
+  };
+  const std::string water = "{class: low-viscous, unit_weight_kN_m3: 9.81, friction: 0}";
+  const std::string debris = "{class: low-viscous, unit_weight_kN_m3: 14.1264}";
+
+  const ps::Scene undamped = scene_of(water, ", artificial_viscosity_alpha: 0");
+  EXPECT_EQ(undamped.settings.artificial_viscosity_alpha, 0.0);
+  EXPECT_FALSE(pierflow::sph::EffectSet::from(undamped.settings).artificial_viscosity);
+  const ps::EffectDecision off = decision(undamped);
+  EXPECT_FALSE(off.on);
+  EXPECT_EQ(off.reason.rfind("explicitly off", 0), 0u) << off.reason;
+  EXPECT_NE(off.reason.find("undamped"), std::string::npos) << off.reason;
+  EXPECT_NE(off.reason.find("docs/stability.md"), std::string::npos) << off.reason;
+
+  // Off for a material its yield stress damps: nothing to warn of.
+  const ps::EffectDecision plain_off =
+      decision(scene_of(debris, ", artificial_viscosity_alpha: 0"));
+  EXPECT_FALSE(plain_off.on);
+  EXPECT_EQ(plain_off.reason.rfind("explicitly off", 0), 0u) << plain_off.reason;
+  EXPECT_EQ(plain_off.reason.find("undamped"), std::string::npos) << plain_off.reason;
+
+  const ps::Scene asked = scene_of(debris, ", artificial_viscosity_alpha: 0.05");
+  EXPECT_EQ(asked.settings.artificial_viscosity_alpha, 0.05);
+  EXPECT_TRUE(decision(asked).on);
+  EXPECT_EQ(decision(asked).reason.rfind(
+                "requested by the site's simulation.artificial_viscosity_alpha", 0),
+            0u)
+      << decision(asked).reason;
+
+  // Without the key the rule decides; the reason names it.
+  const ps::Scene ruled = scene_of(water, "");
+  EXPECT_EQ(ruled.settings.artificial_viscosity_alpha, ps::kNoiseDampingAlpha);
+  EXPECT_EQ(decision(ruled).reason.rfind("near-inviscid rule", 0), 0u) << decision(ruled).reason;
+
+  ps::SceneOptions forced;
+  forced.artificial_viscosity_alpha = 0.1;
+  const ps::Scene overridden = scene_of(water, ", artificial_viscosity_alpha: 0", forced);
+  EXPECT_EQ(overridden.settings.artificial_viscosity_alpha, 0.1);
+  EXPECT_EQ(decision(overridden).reason.rfind("requested by the scene options", 0), 0u)
+      << decision(overridden).reason;
 }

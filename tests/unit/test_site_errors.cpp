@@ -116,7 +116,9 @@ const std::vector<Case> kCases = {
      {"out-of-range.yaml:3:61: debris.friction: must be at most 1, got 1.5",
       "out-of-range.yaml:6:21: scene.trough_slope_deg: must be at most 45 deg, got 60",
       "out-of-range.yaml:8:14: simulation.h_over_dx: must be at least 1, got 0.8",
-      "out-of-range.yaml:9:15: simulation.duration_s: expected a finite number, found `.inf`"}},
+      "out-of-range.yaml:9:15: simulation.duration_s: expected a finite number, found `.inf`",
+      "out-of-range.yaml:10:31: simulation.artificial_viscosity_alpha: must be at most 1, got "
+      "1.5"}},
     {"pier-in-tank-column.yaml",
      {"pier-in-tank-column.yaml:13:28: piers[0]: footprint stands in the fluid column (x 0..0.5 m, "
       "y 0..0.6 m) released at t = 0",
@@ -170,11 +172,18 @@ const std::vector<Case> kCases = {
       "unknown-enum.yaml:6:11: simulation.preset: unknown value `ultra`; allowed: quick, standard, "
       "fine, paper",
       "unknown-enum.yaml:7:11: simulation.kernel: unknown value `gaussian`; allowed: cubic-spline, "
-      "wendland-c2"}},
+      "wendland-c2",
+      "unknown-enum.yaml:8:23: simulation.turbulence_closure: unknown value `true`; allowed: auto, "
+      "on, off"}},
     {"wrong-type.yaml",
      {"wrong-type.yaml:3:9: site.name: expected text, found a list",
       "wrong-type.yaml:6:22: debris.unit_weight_kN_m3: expected a number in kN/m^3, found `heavy`",
-      "wrong-type.yaml:9:19: scene.trough_width_m: expected a number in m, found a mapping"}},
+      "wrong-type.yaml:9:19: scene.trough_width_m: expected a number in m, found a mapping",
+      "wrong-type.yaml:11:23: simulation.turbulence_closure: expected one of auto, on, off, found "
+      "a "
+      "list",
+      "wrong-type.yaml:12:31: simulation.artificial_viscosity_alpha: expected a number, found "
+      "`strong`"}},
     {"zero-size.yaml",
      {"zero-size.yaml:6:21: scene.platform_width_m: must be greater than 0 m, got 0",
       "zero-size.yaml:7:3: scene.platform_length_m: expected a number in m, found no value"}},

@@ -99,6 +99,8 @@ TEST(SiteLoad, DefaultsAreTheStudysFlumeAndPier) {
   EXPECT_EQ(site.simulation.dx_m, 0.02);
   EXPECT_TRUE(site.simulation.dx_from_preset);
   EXPECT_EQ(site.simulation.kernel, ps::Kernel::cubic_spline);
+  EXPECT_EQ(site.simulation.turbulence_closure, ps::TurbulenceClosure::automatic);
+  EXPECT_FALSE(site.simulation.artificial_viscosity_alpha.has_value());
   EXPECT_FALSE(site.bridge.deck_clearance_m.has_value());
   EXPECT_EQ(site.notes, "");
 }
@@ -141,6 +143,8 @@ simulation:
   output_interval_s: 0.1
   kernel: cubic-spline
   h_over_dx: 1.2
+  turbulence_closure: off
+  artificial_viscosity_alpha: 0.05
 )");
   EXPECT_EQ(site.notes, "every key");
   EXPECT_EQ(site.debris.debris_class, pm::DebrisClass::sub_viscous);
@@ -184,6 +188,33 @@ simulation:
   EXPECT_EQ(site.simulation.output_interval_s, 0.1);
   EXPECT_EQ(site.simulation.kernel, ps::Kernel::cubic_spline);
   EXPECT_EQ(site.simulation.h_over_dx, 1.2);
+  EXPECT_EQ(site.simulation.turbulence_closure, ps::TurbulenceClosure::off);
+  EXPECT_EQ(site.simulation.artificial_viscosity_alpha, 0.05);
+}
+
+// Each spelling of simulation.turbulence_closure, and an explicit alpha of 0 kept apart from an
+// absent one (absent = the scene's choice, 0 = off).
+TEST(SiteLoad, EffectKeysKeepWhatWasGiven) {
+  const std::pair<const char*, ps::TurbulenceClosure> closures[] = {
+      {"auto", ps::TurbulenceClosure::automatic},
+      {"on", ps::TurbulenceClosure::on},
+      {"off", ps::TurbulenceClosure::off}};
+  for (const auto& [name, closure] : closures) {
+    const ps::Site site =
+        parse(std::string(kMinimalFlume) + "simulation: {turbulence_closure: " + name + "}\n");
+    EXPECT_EQ(site.simulation.turbulence_closure, closure) << name;
+    EXPECT_FALSE(site.simulation.artificial_viscosity_alpha.has_value()) << name;
+  }
+  for (const double alpha : {0.0, 0.02, 1.0}) {
+    const ps::Site site =
+        parse(std::string(kMinimalFlume) +
+              "simulation: {artificial_viscosity_alpha: " + std::to_string(alpha) + "}\n");
+    ASSERT_TRUE(site.simulation.artificial_viscosity_alpha.has_value()) << alpha;
+    EXPECT_EQ(*site.simulation.artificial_viscosity_alpha, alpha);
+  }
+  EXPECT_THROW(
+      parse(std::string(kMinimalFlume) + "simulation: {artificial_viscosity_alpha: -0.01}\n"),
+      ps::SiteError);
 }
 
 TEST(SiteLoad, EveryTankKeyLandsInItsField) {
@@ -291,6 +322,8 @@ TEST(SiteLoad, EnumNamesRoundTrip) {
   EXPECT_EQ(ps::to_string(ps::PierShape::round_ended), "round-ended");
   EXPECT_EQ(ps::to_string(ps::Kernel::wendland_c2), "wendland-c2");
   EXPECT_EQ(ps::to_string(ps::Preset::fine), "fine");
+  EXPECT_EQ(ps::to_string(ps::TurbulenceClosure::automatic), "auto");
+  EXPECT_EQ(ps::to_string(ps::TurbulenceClosure::off), "off");
 }
 
 TEST(SiteLoad, PiersCloseTogetherButApartAreAccepted) {

@@ -184,3 +184,61 @@ TEST(StudyRungs, RejectsLaddersThatCannotBeRun) {
   r.eta_max_Pa_s = {100.0, 100.0};
   EXPECT_THROW(study_rungs(r), InputError);
 }
+
+// `--closure on,off`: two groups of the same spacings, each rung labelled and requesting its
+// closure, each group holding the default cap of its own finest spacing, and group names that
+// tell the closures apart (the scene is built, nothing is run).
+TEST(StudyRungs, ClosureAxisMakesAGroupPerClosure) {
+  StudyRequest r;
+  r.site_file = fs::path(PIERFLOW_SOURCE_DIR) / "tests/regression/data/tiny-tank-study.yaml";
+  r.out_dir = "study";
+  r.dx_m = {0.02, 0.025};
+  r.h_over_dx = {1.3, 1.5};
+  r.closures = {site::TurbulenceClosure::on, site::TurbulenceClosure::off};
+  std::vector<RunRequest> rungs = study_rungs(r);
+  ASSERT_EQ(rungs.size(), 8u);
+  const char* labels[] = {"dx0.025-h1.3-closure-on",  "dx0.02-h1.3-closure-on",
+                          "dx0.025-h1.3-closure-off", "dx0.02-h1.3-closure-off",
+                          "dx0.025-h1.5-closure-on",  "dx0.02-h1.5-closure-on",
+                          "dx0.025-h1.5-closure-off", "dx0.02-h1.5-closure-off"};
+  for (std::size_t k = 0; k < rungs.size(); ++k) {
+    EXPECT_EQ(rungs[k].out_dir, fs::path("study") / labels[k]);
+    EXPECT_EQ(*rungs[k].closure,
+              (k / 2) % 2 == 0 ? site::TurbulenceClosure::on : site::TurbulenceClosure::off);
+    EXPECT_FALSE(rungs[k].eta_max_Pa_s);
+  }
+
+  hold_caps_within_groups(r, rungs);
+  std::vector<std::string> groups;
+  for (std::size_t k = 0; k < rungs.size(); ++k) {
+    const PreparedRun prepared = prepare_run(rungs[k]);
+    EXPECT_EQ(prepared.scene.settings.smagorinsky_cs > 0.0,
+              *rungs[k].closure == site::TurbulenceClosure::on)
+        << labels[k];
+    const std::string group = study_group_name(r, prepared);
+    if (groups.empty() || groups.back() != group) groups.push_back(group);
+    // Within a group the cap is that of its finest rung.
+    RunRequest finest = rungs[k - k % 2 + 1];
+    finest.eta_max_Pa_s.reset();
+    EXPECT_EQ(*rungs[k].eta_max_Pa_s, prepare_run(finest).scene.settings.eta_max_Pa_s) << labels[k];
+  }
+  ASSERT_EQ(groups.size(), 4u);
+  EXPECT_NE(groups[0].find(", closure on"), std::string::npos) << groups[0];
+  EXPECT_NE(groups[1].find(", closure off"), std::string::npos) << groups[1];
+  EXPECT_EQ(groups[0].substr(0, groups[0].find(", closure")),
+            groups[1].substr(0, groups[1].find(", closure")));
+  // The cap follows h: the h/dx 1.5 groups have a larger one.
+  EXPECT_LT(*rungs[1].eta_max_Pa_s, *rungs[5].eta_max_Pa_s);
+
+  // Without the axis the names and labels stay as they were.
+  r.closures.clear();
+  r.h_over_dx.clear();
+  const std::vector<RunRequest> plain = study_rungs(r);
+  ASSERT_EQ(plain.size(), 2u);
+  EXPECT_EQ(plain[0].out_dir, fs::path("study") / "dx0.025");
+  EXPECT_FALSE(plain[0].closure);
+  const std::string name = study_group_name(r, prepare_run(plain[1]));
+  EXPECT_EQ(name.find("closure"), std::string::npos) << name;
+  r.closures = {site::TurbulenceClosure::on, site::TurbulenceClosure::on};
+  EXPECT_THROW(study_rungs(r), InputError);
+}

@@ -33,13 +33,6 @@ struct PierRegion {
   double top_z_m = 0.0;   // top surface as built: base + (whole layers of dx nearest height_m)
 };
 
-// Whether the run carries the Smagorinsky sub-particle-scale closure (docs/scenes.md).
-enum class ClosureMode {
-  automatic,  // on when the estimated Reynolds number at the pier exceeds 2320 (MODEL.md §7)
-  on,
-  off,
-};
-
 // The Reynolds number the scene expects at the pier, before any run (MODEL.md eq. 24):
 // Re = v0 rho L0 / eta_b with v0 the free-fall speed c0 is derived from and L0 the Ritter (1892)
 // dam-break depth 4/9 H0 of the deepest released column H0.
@@ -77,13 +70,16 @@ struct SceneOptions {
   std::optional<double> dx_m;  // particle spacing; overrides site.simulation.dx_m
   int wall_layers = 2;         // boundary layers of walls and floors (MODEL.md §3)
   int pier_layers = 3;         // boundary layers of each pier (MODEL.md §3)
-  // Monaghan (1992) alpha; 0 = the scene's choice: kNoiseDampingAlpha for a material without
-  // yield stress whose viscosity is too low to damp the acoustic noise, else none.
-  double artificial_viscosity_alpha = 0.0;
+  // Overrides of the site's simulation.artificial_viscosity_alpha and turbulence_closure, for
+  // tests, benchmarks and the plan's calibration; unset = the site's. The Monaghan (1992) alpha
+  // is not negative, 0 = off; left unset by the site too, the scene chooses: kNoiseDampingAlpha
+  // for a material without yield stress whose viscosity is too low to damp the acoustic noise,
+  // else none.
+  std::optional<double> artificial_viscosity_alpha;
+  std::optional<site::TurbulenceClosure> closure;
   // Regularisation of the yield stress (MODEL.md §1); unset = the defaults of docs/scenes.md.
   std::optional<double> papanastasiou_m_s;
   std::optional<double> eta_max_Pa_s;
-  ClosureMode closure = ClosureMode::automatic;
 };
 
 // Builds the scene of `site` with `material` (docs/scenes.md). Throws std::invalid_argument for

@@ -20,6 +20,9 @@ enum class SceneType { flume, tank };
 enum class PierShape { cylinder, rectangle, round_ended };
 enum class Preset { quick, standard, fine, paper };
 enum class Kernel { cubic_spline, wendland_c2 };
+// The Smagorinsky sub-particle-scale closure (docs/scenes.md): `automatic` takes it when the
+// estimated Reynolds number at the pier exceeds the lower critical 2320 (MODEL.md §7).
+enum class TurbulenceClosure { automatic, on, off };
 
 // Site-file spellings, indexed by the enum values.
 inline constexpr std::array<std::string_view, 2> kSceneTypeNames = {"flume", "tank"};
@@ -28,11 +31,13 @@ inline constexpr std::array<std::string_view, 3> kPierShapeNames = {"cylinder", 
 inline constexpr std::array<std::string_view, 4> kPresetNames = {"quick", "standard", "fine",
                                                                  "paper"};
 inline constexpr std::array<std::string_view, 2> kKernelNames = {"cubic-spline", "wendland-c2"};
+inline constexpr std::array<std::string_view, 3> kTurbulenceClosureNames = {"auto", "on", "off"};
 
 std::string_view to_string(SceneType type);
 std::string_view to_string(PierShape shape);
 std::string_view to_string(Preset preset);
 std::string_view to_string(Kernel kernel);
+std::string_view to_string(TurbulenceClosure closure);
 
 // The numerical settings of each resolution preset, indexed by Preset (docs/accuracy.md). The
 // kernel and h/dx are the defaults of the site keys `simulation.kernel` and `h_over_dx`; the
@@ -139,6 +144,9 @@ struct Simulation {
   double h_over_dx = kPresets[static_cast<int>(Preset::standard)].h_over_dx;
   // From the preset (not a site key): steps between Shepard density re-initialisations.
   int shepard_interval = kPresets[static_cast<int>(Preset::standard)].shepard_interval;
+  TurbulenceClosure turbulence_closure = TurbulenceClosure::automatic;
+  // Monaghan (1992) alpha in [0, 1]; unset = the scene's choice (docs/scenes.md), 0 = off.
+  std::optional<double> artificial_viscosity_alpha;
 };
 
 struct Site {
