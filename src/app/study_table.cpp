@@ -18,9 +18,11 @@ std::string number(const std::optional<double>& v) {
   return fmt::format("{:.6g}", *v);
 }
 
+// A relative change; below 1e-12 it is the rounding of two equal figures computed apart (the
+// wake length of two rungs, say), shown as 0.
 std::string percent(const std::optional<double>& v) {
   if (!v || !std::isfinite(*v)) return "-";
-  return fmt::format("{:+.3g} %", 100.0 * *v);
+  return fmt::format("{:+.3g} %", std::abs(*v) < 1e-12 ? 0.0 : 100.0 * *v);
 }
 
 // RFC 4180 field: quoted when it holds a comma, a quote or a line break.

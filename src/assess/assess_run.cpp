@@ -186,7 +186,7 @@ std::vector<CrossCheck> cross_checks(const PierAssessment& p, const RunRecord& r
   return out;
 }
 
-Regime regime_of(const FlowAtPier& f, double eta) {
+Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   Regime r;
   r.eta_Pa_s = eta;
   if (!(f.h_m > 0.0) || !(f.v_m_s > 0.0)) {
@@ -199,7 +199,16 @@ Regime regime_of(const FlowAtPier& f, double eta) {
   r.verdict = r.reynolds < kLowerCriticalRe   ? "laminar"
               : r.reynolds > kUpperCriticalRe ? "turbulent"
                                               : "transitional";
-  if (r.verdict != "laminar") {
+  if (r.verdict != "laminar" && closure) {
+    r.note = fmt::format(
+        "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The run carried the "
+        "Smagorinsky sub-particle-scale eddy viscosity (docs/scenes.md), which adds the "
+        "dissipation of the unresolved eddies to the Bingham model; it is a closure of the "
+        "smallest scales, not a calibrated turbulence model of debris flow, so the run-out and "
+        "the vacuum-zone closure keep more uncertainty than the peak load (MODEL.md §7; "
+        "docs/accuracy.md compares flume case 1 with and without it).",
+        r.reynolds, kLowerCriticalRe, r.verdict);
+  } else if (r.verdict != "laminar") {
     r.note = fmt::format(
         "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The laminar Bingham model used "
         "here has no turbulent (Reynolds) stresses and dissipates too little in this range: after "
@@ -315,7 +324,7 @@ Assessment assess_run(RunRecord run, const Settings& s) {
   if (run.snapshots.empty()) a.warnings.push_back("no snapshots: run-up is not assessed");
 
   for (PierAssessment& p : a.piers) {
-    p.regime = regime_of(p.flow, run.viscosity_Pa_s);
+    p.regime = regime_of(p.flow, run.viscosity_Pa_s, run.turbulence_closure);
     p.deposit.runup_m = std::max(0.0, p.deposit.runup_height_max_m - p.flow.h_m);
     p.deposit.runup_empirical_m =
         empirical::runup_empirical_m(p.flow.v_m_s, 0.5 * std::numbers::pi);

@@ -83,6 +83,12 @@ RunRecord load_run(const fs::path& dir) {
   r.unit_weight_kN_m3 = number(m, "unit_weight_kN_m3", summary_file);
   r.extrapolated = m.value("extrapolated", false);
   r.extrapolation_reason = m.value("extrapolation_reason", std::string());
+  if (const auto effects = summary.find("effects"); effects != summary.end()) {
+    for (const json& e : *effects) {
+      if (e.value("name", std::string()) == "turbulence_closure")
+        r.turbulence_closure = e.value("on", false);
+    }
+  }
   for (const json& p : key(summary, "piers", summary_file)) {
     PierFootprint f;
     f.label = key(p, "label", summary_file).get<std::string>();

@@ -129,8 +129,15 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
 void NeighbourList::build_schedule(const CellGrid& g) {
   const std::array<int, 3> n = g.cells();
   const Domain& dom = g.domain();
-  const AxisBlocks ax[3] = {axis_blocks(n[0], dom.periodic[0]), axis_blocks(n[1], dom.periodic[1]),
-                            axis_blocks(n[2], dom.periodic[2])};
+  // The axis with the fewest cells is not cut (blocks are columns along it): 4 colours rather
+  // than 8, so half the synchronisation points, with tasks enough for the threads.
+  int uncut = 2;
+  for (int a = 1; a >= 0; --a)
+    if (n[a] < n[uncut]) uncut = a;
+  AxisBlocks ax[3];
+  for (int a = 0; a < 3; ++a) {
+    ax[a] = a == uncut ? AxisBlocks{{0, n[a]}, {0}, 1} : axis_blocks(n[a], dom.periodic[a]);
+  }
   runs_.clear();
   task_off_.assign(1, 0);
   colour_off_.assign(1, 0);

@@ -1,8 +1,8 @@
 #pragma once
 // The SPH step, templated on the kernel shape and the effect policy (see solver.hpp). Every
-// neighbour loop is a gather: particle i accumulates into its own fields only, in the fixed order
-// of its neighbour list (or of the sorted cell ranges), so results are bitwise identical for any
-// number of threads.
+// particle receives its pair terms in an order fixed by the neighbour lists and their colour
+// schedule (or by the sorted cell ranges), so results are bitwise identical for any number of
+// threads.
 //
 // Active fluid particles [0, nf) and boundary particles [wall_begin, n) are binned in two grids of
 // the same geometry (fluid that left the domain waits, inert, in between), so that a loop visits
@@ -149,23 +149,32 @@ struct StepKernel {
           eta_b(st.eta_b_Pa_s),
           d_r(st.repulsion_D_m_s2),
           l0(st.repulsion_l0_m > 0.0 ? st.repulsion_l0_m : st.dx_m),
+          eps2(0.01 * K.h * K.h),
           repulsive(st.repulsive_groups) {}
 
-    // Adds to a (m/s^2) the pair acceleration of fluid particle i due to j (a boundary particle
-    // when Wall); for a fluid j the acceleration of j due to i is exactly its negative. Returns
-    // v_ij . grad_i W_ij (1/(m^3 s)), the continuity term of either particle over the other's
-    // volume (eq. 15). x_ij = (dx, dy, dz), 0 < r2 < support^2.
+    // The fields of fluid particle i the pair law reads, loaded once for all its pairs.
+    struct Own {
+      double vx, vy, vz, p_rho2, rho, eta;
+    };
+    Own own(std::uint32_t i) const {
+      return {P.vx[i], P.vy[i], P.vz[i], P.p_rho2[i], P.rho[i], Fx::rates ? P.eta[i] : eta_b};
+    }
+
+    // Adds to a (m/s^2) the pair acceleration of fluid particle i (fields o) due to j (a boundary
+    // particle when Wall); for a fluid j the acceleration of j due to i is exactly its negative.
+    // Returns v_ij . grad_i W_ij (1/(m^3 s)), the continuity term of either particle over the
+    // other's volume (eq. 15). x_ij = (dx, dy, dz), 0 < r2 < support^2.
     template <bool Wall>
-    double add(std::uint32_t i, std::uint32_t j, double dx, double dy, double dz, double r2,
+    double add(const Own& o, std::uint32_t j, double dx, double dy, double dz, double r2,
                double a[3]) const {
       const double rij = std::sqrt(r2);
       const double f = K.grad_factor(rij);  // grad_i W_ij = f x_ij
-      const double dvx = P.vx[i] - P.vx[j], dvy = P.vy[i] - P.vy[j], dvz = P.vz[i] - P.vz[j];
+      const double dvx = o.vx - P.vx[j], dvy = o.vy - P.vy[j], dvz = o.vz - P.vz[j];
       const double vdx = dvx * dx + dvy * dy + dvz * dz;
       // isotropic part of sigma_i / rho_i^2 + sigma_j / rho_j^2 (eq. 17)
-      double iso = -(P.p_rho2[i] + P.p_rho2[j]);
+      double iso = -(o.p_rho2 + P.p_rho2[j]);
       if constexpr (Fx::artificial_viscosity)
-        iso -= artificial_viscosity(alpha, c0, K.h, vdx, r2, 0.5 * (P.rho[i] + P.rho[j]));
+        iso -= artificial_viscosity(alpha, c0, K.h, vdx, r2, 0.5 * (o.rho + P.rho[j]));
       const double mf = m * f;
       a[0] += mf * iso * dx, a[1] += mf * iso * dy, a[2] += mf * iso * dz;
       if constexpr (Fx::viscous) {
@@ -173,8 +182,8 @@ struct StepKernel {
         // viscosity eta_i + eta_j (a wall pair takes the fluid's) and, for walls, the no-slip
         // factor: dissipative for every pair (docs/theory.md).
         double eta_sum = 2.0 * eta_b;
-        if constexpr (Fx::rates) eta_sum = P.eta[i] + (Wall ? P.eta[i] : P.eta[j]);
-        double k = mf * eta_sum * r2 / (P.rho[i] * P.rho[j] * (r2 + 0.01 * K.h * K.h));
+        if constexpr (Fx::rates) eta_sum = o.eta + (Wall ? o.eta : P.eta[j]);
+        double k = mf * eta_sum * r2 / (o.rho * P.rho[j] * (r2 + eps2));
         if constexpr (Wall) k *= wall_factor(P, j, dx, dy, dz);
         a[0] += k * dvx, a[1] += k * dvy, a[2] += k * dvz;
       }
@@ -189,7 +198,7 @@ struct StepKernel {
 
     const ParticleStore& P;
     const Kernel<Shape>& K;
-    double m, alpha, c0, eta_b, d_r, l0;
+    double m, alpha, c0, eta_b, d_r, l0, eps2;
     std::uint64_t repulsive;
   };
 
@@ -443,6 +452,7 @@ struct StepKernel {
 #pragma omp for schedule(static)
       for (std::size_t i = wall_begin; i < n; ++i) cont[i] = 0.0;
       detail::for_each_coloured(L, [&](std::uint32_t i) {
+        const typename PairLaw::Own o = law.own(i);
         double a[3] = {0.0, 0.0, 0.0};
         double cont_i = 0.0;
         const double vol_i = P.vol[i];
@@ -451,7 +461,7 @@ struct StepKernel {
                                   if (r2 == 0.0) return;  // coincident: no direction
                                   double da[3] = {0.0, 0.0, 0.0};
                                   const double c =
-                                      law.template add<false>(i, j, dx, dy, dz, r2, da);
+                                      law.template add<false>(o, j, dx, dy, dz, r2, da);
                                   a[0] += da[0], a[1] += da[1], a[2] += da[2];
                                   ax[j] -= da[0], ay[j] -= da[1], az[j] -= da[2];
                                   cont_i += P.vol[j] * c;
@@ -460,7 +470,7 @@ struct StepKernel {
         detail::for_each_listed(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                                 [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
                                   if (r2 == 0.0) return;
-                                  const double c = law.template add<true>(i, j, dx, dy, dz, r2, a);
+                                  const double c = law.template add<true>(o, j, dx, dy, dz, r2, a);
                                   cont_i += P.vol[j] * c;
                                   cont[j] += vol_i * c;
                                 });
@@ -546,7 +556,7 @@ struct StepKernel {
           const double r2 = dx * dx + dy * dy + dz * dz;
           if (r2 >= K.support2 || r2 == 0.0) continue;
           double a[3] = {0.0, 0.0, 0.0};
-          law.template add<true>(i, j, dx, dy, dz, r2, a);
+          law.template add<true>(law.own(i), j, dx, dy, dz, r2, a);
           for (int k = 0; k < 3; ++k) probe.force_N[k] -= P.mass * a[k];
           const double w = P.vol[i] * K.w(std::sqrt(r2));
           vel_num[3 * g] += w * P.vx[i];

@@ -46,6 +46,7 @@ struct RunRecord {
   double density_kg_m3 = 0.0, viscosity_Pa_s = 0.0, unit_weight_kN_m3 = 0.0;
   bool extrapolated = false;
   std::string extrapolation_reason;
+  bool turbulence_closure = false;  // the run carried the Smagorinsky closure (summary effects)
   double dx_m = 0.0, cell_m = 0.0;  // particle spacing and deposit-grid cell, m
   std::size_t particles_fluid = 0, particles_boundary = 0;
   std::vector<PierFootprint> piers;

@@ -10,12 +10,12 @@
 // (boundary-boundary pairs change nothing, and a fluid-boundary pair is the fluid's).
 //
 // Adding to the neighbour j from the thread that handles i would race, so the passes follow a
-// colour schedule (docs/theory.md §5): the fluid grid is cut into blocks of 2 x 2 x 2 cells, and
-// the blocks are coloured so that two blocks of one colour are two cells apart. A pair reaches at
-// most one cell out of the block of i, so the tasks of one colour write disjoint particles and
-// run in parallel; the colours run one after the other. Every particle therefore receives its
-// pair terms in one fixed order (colour, task, list order), whatever the number of threads:
-// the sums are bitwise independent of the thread count.
+// colour schedule (docs/theory.md §5): the fluid grid is cut into columns of 2 x 2 cells along
+// its shortest axis, and the columns are coloured so that two of one colour are two cells apart. A
+// pair reaches at most one cell out of the column of i, so the tasks of one colour write disjoint
+// particles and run in parallel; the colours run one after the other. Every particle therefore
+// receives its pair terms in one fixed order (colour, task, list order), whatever the number of
+// threads: the sums are bitwise independent of the thread count.
 #include <array>
 #include <cstddef>
 #include <cstdint>

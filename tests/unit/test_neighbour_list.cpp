@@ -1,0 +1,148 @@
+// The half neighbour lists hold every pair within the radius exactly once, and their colour
+// schedule never lets two tasks of one colour write the same particle (neighbour_list.hpp).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "pierflow/sph/neighbour_list.hpp"
+
+using namespace pierflow::sph;
+
+namespace {
+
+struct Case {
+  std::array<bool, 3> periodic;
+  std::array<double, 3> extent_m;  // cell counts odd and even, 3 and more
+};
+
+class NeighbourListTest : public ::testing::TestWithParam<Case> {};
+
+double wrap_delta(double d, double len, bool periodic) {
+  return periodic ? d - len * std::round(d / len) : d;
+}
+
+// Sorted positions as the solver keeps them: active fluid [0, nf), a gap of excluded fluid,
+// boundary particles [wall_begin, n), each part sorted by the cells of its own grid.
+struct Store {
+  std::vector<double> x, y, z;
+  std::size_t nf = 0, wall_begin = 0;
+};
+
+Store sorted_store(const Domain& dom, CellGrid& fg, CellGrid& wg, std::size_t nf, std::size_t nw) {
+  std::mt19937 rng(7);
+  auto draw = [&](std::size_t count, std::vector<double>& x, std::vector<double>& y,
+                  std::vector<double>& z) {
+    std::vector<double>* pos[3] = {&x, &y, &z};
+    for (int a = 0; a < 3; ++a) {
+      std::uniform_real_distribution<double> u(dom.lo[a], dom.hi[a]);
+      pos[a]->resize(count);
+      for (double& v : *pos[a]) v = u(rng);
+    }
+  };
+  std::vector<double> fx, fy, fz, wx, wy, wz;
+  draw(nf, fx, fy, fz);
+  draw(nw, wx, wy, wz);
+  fg.bin(fx, fy, fz);
+  wg.bin(wx, wy, wz);
+  Store s;
+  s.nf = nf;
+  s.wall_begin = nf + 5;
+  s.x.assign(s.wall_begin + nw, 1e9), s.y.assign(s.wall_begin + nw, 1e9);
+  s.z.assign(s.wall_begin + nw, 1e9);
+  for (std::size_t k = 0; k < nf; ++k) {
+    const std::uint32_t o = fg.order()[k];
+    s.x[k] = fx[o], s.y[k] = fy[o], s.z[k] = fz[o];
+  }
+  for (std::size_t k = 0; k < nw; ++k) {
+    const std::uint32_t o = wg.order()[k];
+    s.x[s.wall_begin + k] = wx[o], s.y[s.wall_begin + k] = wy[o], s.z[s.wall_begin + k] = wz[o];
+  }
+  return s;
+}
+
+TEST_P(NeighbourListTest, HoldsEveryPairOnceAndColoursWriteDisjointParticles) {
+  const Case c = GetParam();
+  Domain dom;
+  dom.lo = {-0.1, 0.2, 0.0};
+  for (int a = 0; a < 3; ++a) dom.hi[a] = dom.lo[a] + c.extent_m[a];
+  dom.periodic = c.periodic;
+  const double radius = 0.1;
+  CellGrid fg(dom, radius), wg(dom, radius);
+  const Store s = sorted_store(dom, fg, wg, 2500, 800);
+  NeighbourList list;
+  list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
+
+  auto distance2 = [&](std::size_t i, std::size_t j) {
+    const double dx = wrap_delta(s.x[i] - s.x[j], dom.length(0), dom.periodic[0]);
+    const double dy = wrap_delta(s.y[i] - s.y[j], dom.length(1), dom.periodic[1]);
+    const double dz = wrap_delta(s.z[i] - s.z[j], dom.length(2), dom.periodic[2]);
+    return dx * dx + dy * dy + dz * dz;
+  };
+  std::set<std::pair<std::size_t, std::size_t>> expected, found;
+  for (std::size_t i = 0; i < s.nf; ++i) {
+    for (std::size_t j = i + 1; j < s.nf; ++j)
+      if (distance2(i, j) < radius * radius) expected.insert({i, j});
+    for (std::size_t j = s.wall_begin; j < s.x.size(); ++j)
+      if (distance2(i, j) < radius * radius) expected.insert({i, j});
+  }
+  const std::uint32_t* index = list.index();
+  for (std::size_t i = 0; i < s.nf; ++i) {
+    const std::uint8_t* image = list.images(i);
+    for (std::uint32_t k = list.fluid_first(i); k < list.fluid_end(i); ++k) {
+      const std::size_t j = index[k];
+      const bool wall_entry = k >= list.wall_first(i);
+      ASSERT_EQ(wall_entry, j >= s.wall_begin) << "fluid and boundary neighbours apart";
+      if (!wall_entry) ASSERT_GT(j, i) << "a fluid pair is listed by its lower index";
+      ASSERT_TRUE(found.insert({i, j}).second) << "pair " << i << ", " << j << " listed twice";
+      // the stored image shift gives the true separation
+      const std::array<double, 3> sh =
+          image ? list.image_shift(image[k]) : std::array<double, 3>{0.0, 0.0, 0.0};
+      const double dx = s.x[i] - (s.x[j] + sh[0]), dy = s.y[i] - (s.y[j] + sh[1]),
+                   dz = s.z[i] - (s.z[j] + sh[2]);
+      EXPECT_NEAR(dx * dx + dy * dy + dz * dz, distance2(i, j), 1e-12);
+    }
+  }
+  EXPECT_GT(expected.size(), s.nf);
+  EXPECT_EQ(found, expected);
+
+  // Every active fluid particle is in exactly one task; within one colour no particle is
+  // written (as i or as a listed neighbour) by two tasks.
+  std::vector<int> visits(s.nf, 0);
+  for (std::size_t colour = 0; colour < list.colours(); ++colour) {
+    std::map<std::size_t, std::uint32_t> writer;  // particle -> task
+    for (std::uint32_t t = list.colour_first(colour); t < list.colour_first(colour + 1); ++t) {
+      for (const NeighbourList::Run& run : list.task_runs(t)) {
+        for (std::uint32_t i = run.begin; i < run.end; ++i) {
+          ++visits[i];
+          auto claim = [&](std::size_t p) {
+            const auto [it, fresh] = writer.emplace(p, t);
+            ASSERT_TRUE(fresh || it->second == t) << "colour " << colour << ": tasks " << it->second
+                                                  << " and " << t << " both write particle " << p;
+          };
+          claim(i);
+          for (std::uint32_t k = list.fluid_first(i); k < list.fluid_end(i); ++k) claim(index[k]);
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < s.nf; ++i) ASSERT_EQ(visits[i], 1) << "fluid particle " << i;
+  EXPECT_GE(list.colours(), 2u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Domains, NeighbourListTest,
+    ::testing::Values(Case{{false, false, false}, {0.95, 0.62, 0.41}},
+                      Case{{true, false, false}, {0.705, 0.62, 0.41}},    // 7 periodic cells
+                      Case{{true, false, false}, {0.905, 0.62, 0.41}},    // 9
+                      Case{{false, true, false}, {0.95, 0.505, 0.41}},    // 5
+                      Case{{true, true, false}, {0.305, 0.605, 0.41}},    // 3 and 6
+                      Case{{true, true, true}, {0.805, 0.405, 1.005}},    // 8, 4, 10
+                      Case{{true, true, true}, {0.505, 0.705, 0.305}}));  // 5, 7, 3
+
+}  // namespace
