@@ -43,15 +43,17 @@ RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double du
   plan.fluid = scene.particles.count(sph::Kind::fluid);
   plan.boundary = scene.particles.count(sph::Kind::boundary);
   // Both kernels have a support of 2 h; the grids' cells and the neighbour lists reach the
-  // support plus the Verlet skin. The lists hold about the lattice points of that sphere per
-  // fluid particle, 4 bytes each (measured: 104 entries per fluid particle on the dam break,
-  // against 112 from the sphere; docs/performance.md).
+  // support plus the Verlet skin. The half lists hold about half the lattice points of that
+  // sphere per fluid particle (each fluid pair once, every boundary neighbour), 4 bytes each;
+  // the pair passes add 6 doubles per fluid particle (the strain rate of the rates pass;
+  // docs/performance.md).
   const double reach = 2.0 * solver.smoothing_length() * (1.0 + scene.settings.neighbour_skin);
   const sph::CellGrid grid(scene.settings.domain, reach);
-  const double per_fluid = 4.0 / 3.0 * std::numbers::pi * std::pow(reach / plan.dx_m, 3);
+  const double entries = 0.5 * 4.0 / 3.0 * std::numbers::pi * std::pow(reach / plan.dx_m, 3);
+  const double per_fluid = sizeof(std::uint32_t) * entries + 6 * sizeof(double);
   plan.memory_bytes = solver_bytes_per_particle(solver.particles()) * scene.particles.size() +
                       kSolverBytesPerCell * grid.cell_count() +
-                      static_cast<std::size_t>(sizeof(std::uint32_t) * per_fluid * plan.fluid);
+                      static_cast<std::size_t>(per_fluid * plan.fluid);
   plan.dt_estimate_s = solver.dt_estimate();
   plan.duration_s = duration_s;
   plan.steps = std::ceil(kMeanStepFactor * duration_s / plan.dt_estimate_s);

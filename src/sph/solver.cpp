@@ -240,7 +240,7 @@ std::size_t Solver::memory_bytes() const {
   for (const std::vector<double>* v :
        {&P.x,   &P.y,        &P.z,  &P.vx, &P.vy,   &P.vz,    &P.vhx, &P.vhy,    &P.vhz,
         &P.rho, &P.rho_half, &P.nx, &P.ny, &P.nz,   &P.depth, &P.p,   &P.p_rho2, &P.vol,
-        &P.eta, &P.ax,       &P.ay, &P.az, &P.drho, &im.xb,   &im.yb, &im.zb,    &im.scratch})
+        &P.eta, &P.ax,       &P.ay, &P.az, &P.drho, &im.xb,   &im.yb, &im.zb,    &im.scratch, &im.acc})
     add(*v);
   add(P.kind), add(P.group), add(P.id);
   return bytes + fluid_grid_.bytes() + wall_grid_.bytes() + impl_->list.bytes();

@@ -376,30 +376,34 @@ struct StepKernel {
                                    st.eta_max_Pa_s};
     const SmagorinskyClosure closure{st.smagorinsky_cs * st.smagorinsky_cs * st.dx_m * st.dx_m};
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
-    // L_ab = dv_a / dx_b = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b, 9 per particle. A fluid pair
-    // gives u x_ij with u = (v_j - v_i) f to both particles, over the other's volume.
-    acc.resize(9 * std::size_t{nf});
-    double* grad_v = acc.data();
+    // L_ab = dv_a / dx_b = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b; only its symmetric part
+    // enters the strain rate, so each particle sums the 6 values L_aa and L_ab + L_ba. A fluid
+    // pair gives them from u = (v_j - v_i) f and x_ij to both particles, over the other's volume.
+    acc.resize(6 * std::size_t{nf});
+    double* sym = acc.data();
     double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
     {
 #pragma omp for schedule(static)
-      for (std::size_t k = 0; k < 9 * std::size_t{nf}; ++k) grad_v[k] = 0.0;
+      for (std::size_t k = 0; k < 6 * std::size_t{nf}; ++k) sym[k] = 0.0;
+      // u x_ij: xx, yy, zz, xy + yx, xz + zx, yz + zy
+      auto pair_terms = [](const double u[3], double dx, double dy, double dz, double t[6]) {
+        t[0] = u[0] * dx, t[1] = u[1] * dy, t[2] = u[2] * dz;
+        t[3] = u[0] * dy + u[1] * dx, t[4] = u[0] * dz + u[2] * dx, t[5] = u[1] * dz + u[2] * dy;
+      };
       detail::for_each_coloured(L, [&](std::uint32_t i) {
         const double vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i], vol_i = P.vol[i];
-        double l[9] = {};
+        double l[6] = {};
         detail::for_each_listed(
             P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
             [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
               const double f = K.grad_factor(std::sqrt(r2));
               const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
+              double t[6];
+              pair_terms(u, dx, dy, dz, t);
               const double vol_j = P.vol[j];
-              double* lj = grad_v + 9 * std::size_t{j};
-              for (int c = 0; c < 3; ++c) {
-                const double ux = u[c] * dx, uy = u[c] * dy, uz = u[c] * dz;
-                l[3 * c] += vol_j * ux, l[3 * c + 1] += vol_j * uy, l[3 * c + 2] += vol_j * uz;
-                lj[3 * c] += vol_i * ux, lj[3 * c + 1] += vol_i * uy, lj[3 * c + 2] += vol_i * uz;
-              }
+              double* sj = sym + 6 * std::size_t{j};
+              for (int k = 0; k < 6; ++k) l[k] += vol_j * t[k], sj[k] += vol_i * t[k];
             });
         detail::for_each_listed(
             P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
@@ -407,20 +411,20 @@ struct StepKernel {
               const double f =
                   wall_factor(P, j, dx, dy, dz) * P.vol[j] * K.grad_factor(std::sqrt(r2));
               const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
-              for (int c = 0; c < 3; ++c)
-                l[3 * c] += u[c] * dx, l[3 * c + 1] += u[c] * dy, l[3 * c + 2] += u[c] * dz;
+              double t[6];
+              pair_terms(u, dx, dy, dz, t);
+              for (int k = 0; k < 6; ++k) l[k] += t[k];
             });
-        double* li = grad_v + 9 * std::size_t{i};
-        for (int k = 0; k < 9; ++k) li[k] += l[k];
+        double* si = sym + 6 * std::size_t{i};
+        for (int k = 0; k < 6; ++k) si[k] += l[k];
       });
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < nf; ++i) {
-        const double* g = grad_v + 9 * std::size_t{i};
+        const double* g = sym + 6 * std::size_t{i};
         // deviatoric strain rate e_dot (eqs. 3-4) and gamma_dot = sqrt(2 e_dot : e_dot) (eq. 2)
-        const double tr3 = (g[0] + g[4] + g[8]) / 3.0;
-        const double exx = g[0] - tr3, eyy = g[4] - tr3, ezz = g[8] - tr3;
-        const double exy = 0.5 * (g[1] + g[3]), exz = 0.5 * (g[2] + g[6]),
-                     eyz = 0.5 * (g[5] + g[7]);
+        const double tr3 = (g[0] + g[1] + g[2]) / 3.0;
+        const double exx = g[0] - tr3, eyy = g[1] - tr3, ezz = g[2] - tr3;
+        const double exy = 0.5 * g[3], exz = 0.5 * g[4], eyz = 0.5 * g[5];
         const double e2 =
             exx * exx + eyy * eyy + ezz * ezz + 2.0 * (exy * exy + exz * exz + eyz * eyz);
         const double gamma_dot = std::sqrt(2.0 * e2);

@@ -98,7 +98,9 @@ TEST_P(NeighbourListTest, HoldsEveryPairOnceAndColoursWriteDisjointParticles) {
       const std::size_t j = index[k];
       const bool wall_entry = k >= list.wall_first(i);
       ASSERT_EQ(wall_entry, j >= s.wall_begin) << "fluid and boundary neighbours apart";
-      if (!wall_entry) ASSERT_GT(j, i) << "a fluid pair is listed by its lower index";
+      if (!wall_entry) {
+        ASSERT_GT(j, i) << "a fluid pair is listed by its lower index";
+      }
       ASSERT_TRUE(found.insert({i, j}).second) << "pair " << i << ", " << j << " listed twice";
       // the stored image shift gives the true separation
       const std::array<double, 3> sh =
