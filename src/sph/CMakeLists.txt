@@ -1,3 +1,7 @@
 add_library(pierflow_sph STATIC cell_grid.cpp neighbour_list.cpp particles.cpp settings.cpp solver.cpp
             step_cubic.cpp step_wendland.cpp)
 target_link_libraries(pierflow_sph PUBLIC pierflow_options OpenMP::OpenMP_CXX PRIVATE fmt::fmt)
+# The pair loops evaluate buffers of pairs in SIMD lanes: std::sqrt without errno to set, and
+# both sides of a select computed (no floating-point trap is ever enabled). Neither option
+# changes a computed value.
+target_compile_options(pierflow_sph PRIVATE -fno-math-errno -fno-trapping-math)

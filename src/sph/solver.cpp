@@ -97,6 +97,11 @@ Solver::Solver(const SolverSettings& settings, const ParticleSet& initial)
                  std::span(store_.z).subspan(nf));
   store_.permute(wall_grid_.order(), nf, impl_->scratch);
   impl_->xb = store_.x, impl_->yb = store_.y, impl_->zb = store_.z;
+  impl_->repels.assign(n, 0.0f);
+  for (std::size_t j = nf; j < n; ++j) {
+    const std::uint16_t g = store_.group[j];
+    impl_->repels[j] = g < 64 && ((settings.repulsive_groups >> g) & 1u) ? 1.0f : 0.0f;
+  }
   impl_->list_radius_m = list_radius(settings);
   impl_->step = settings.kernel == KernelKind::cubic_spline ? pick_cubic_spline_step(effects_)
                                                             : pick_wendland_c2_step(effects_);
@@ -242,7 +247,7 @@ std::size_t Solver::memory_bytes() const {
         &P.rho, &P.rho_half, &P.nx, &P.ny, &P.nz,   &P.depth, &P.p,   &P.p_rho2, &P.vol,
         &P.eta, &P.ax,       &P.ay, &P.az, &P.drho, &im.xb,   &im.yb, &im.zb,    &im.scratch, &im.acc})
     add(*v);
-  add(P.kind), add(P.group), add(P.id);
+  add(P.kind), add(P.group), add(P.id), add(im.repels);
   return bytes + fluid_grid_.bytes() + wall_grid_.bytes() + impl_->list.bytes();
 }
 

@@ -50,6 +50,7 @@ struct Solver::Impl {
   StepFn step = nullptr;
   std::vector<double> scratch;
   std::vector<double> acc;  // per-fluid accumulators of the pair passes
+  std::vector<float> repels;  // 1 for a boundary particle of a repulsive group (eq. 19), else 0
   NeighbourList list;
   // positions when the lists were built (boundary particles: their fixed positions), m
   std::vector<double> xb, yb, zb;
@@ -77,32 +78,62 @@ inline void for_each_neighbour(const ParticleStore& P, double xi, double yi, dou
   }
 }
 
-// Calls f(j, dx, dy, dz, r2) for every listed neighbour j of particle i, entries [b, e), within
-// the support; x_ij = (dx, dy, dz) = x_i - (x_j + image shift).
+// The listed neighbours of one particle within the support, a chunk at a time: x_ij = x_i -
+// (x_j + image shift) and r2 = |x_ij|^2, 0 < r2 < support^2, in list order.
+struct Near {
+  static constexpr std::uint32_t capacity = 128;
+  std::uint32_t j[capacity];
+  double dx[capacity], dy[capacity], dz[capacity], r2[capacity];
+};
+
+// Calls f(near, m) for the listed neighbours of particle i, entries [b, e), within the support,
+// m <= Near::capacity at a time, in list order. Each chunk of entries is first compacted into the
+// ones within the support, without a branch per entry (which list entries lie in the skin is
+// close to random), so that the pair terms run over a dense buffer without branching on the
+// distance, and can run in SIMD lanes.
 template <class F>
-inline void for_each_listed(const ParticleStore& P, const NeighbourList& L, std::uint32_t i,
-                            std::uint32_t b, std::uint32_t e, double support2, F&& f) {
+inline void for_each_near(const ParticleStore& P, const NeighbourList& L, std::uint32_t i,
+                          std::uint32_t b, std::uint32_t e, double support2, F&& f) {
+  Near near;
   const double* x = P.x.data();
   const double* y = P.y.data();
   const double* z = P.z.data();
   const std::uint32_t* idx = L.index();
+  const std::uint8_t* image = L.images(i);
   const double xi = x[i], yi = y[i], zi = z[i];
-  if (const std::uint8_t* image = L.images(i)) {
-    for (std::uint32_t k = b; k < e; ++k) {
-      const std::uint32_t j = idx[k];
-      const std::array<double, 3>& sh = L.image_shift(image[k]);
-      const double dx = xi - (x[j] + sh[0]), dy = yi - (y[j] + sh[1]), dz = zi - (z[j] + sh[2]);
+  for (std::uint32_t kb = b; kb < e; kb += Near::capacity) {
+    const std::uint32_t ke = std::min(e, kb + Near::capacity);
+    std::uint32_t m = 0;
+    auto keep = [&](std::uint32_t j, double dx, double dy, double dz) {
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < support2) f(j, dx, dy, dz, r2);
+      near.j[m] = j, near.dx[m] = dx, near.dy[m] = dy, near.dz[m] = dz, near.r2[m] = r2;
+      m += static_cast<std::uint32_t>((r2 < support2) & (r2 > 0.0));
+    };
+    if (image) {
+      for (std::uint32_t k = kb; k < ke; ++k) {
+        const std::uint32_t j = idx[k];
+        const std::array<double, 3>& sh = L.image_shift(image[k]);
+        keep(j, xi - (x[j] + sh[0]), yi - (y[j] + sh[1]), zi - (z[j] + sh[2]));
+      }
+    } else {
+      for (std::uint32_t k = kb; k < ke; ++k) {
+        const std::uint32_t j = idx[k];
+        keep(j, xi - x[j], yi - y[j], zi - z[j]);
+      }
     }
-  } else {
-    for (std::uint32_t k = b; k < e; ++k) {
-      const std::uint32_t j = idx[k];
-      const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < support2) f(j, dx, dy, dz, r2);
-    }
+    f(near, m);
   }
+}
+
+// Calls f(j, dx, dy, dz, r2) for every listed neighbour j of particle i, entries [b, e), with
+// 0 < r2 < support^2, in list order.
+template <class F>
+inline void for_each_listed(const ParticleStore& P, const NeighbourList& L, std::uint32_t i,
+                            std::uint32_t b, std::uint32_t e, double support2, F&& f) {
+  for_each_near(P, L, i, b, e, support2, [&](const Near& near, std::uint32_t m) {
+    for (std::uint32_t k = 0; k < m; ++k)
+      f(near.j[k], near.dx[k], near.dy[k], near.dz[k], near.r2[k]);
+  });
 }
 
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the
@@ -129,77 +160,110 @@ inline bool finite_all(double a, double b, double c) {
 
 template <class Shape, class Fx>
 struct StepKernel {
-  // No-slip factor for fluid particle i and boundary particle j, x_ij = (dx, dy, dz).
-  static double wall_factor(const ParticleStore& P, std::uint32_t j, double dx, double dy,
-                            double dz) {
-    const double d_fluid = dx * P.nx[j] + dy * P.ny[j] + dz * P.nz[j] - P.depth[j];
-    return no_slip_factor(d_fluid, P.depth[j]);
-  }
-
   // The acceleration of fluid particle i due to particle j (eqs. 15, 17, 19 and the optional
   // terms): one law shared by the momentum pass and the boundary probes (eq. 22), so that the
   // pier force is exactly what the fluid feels.
   struct PairLaw {
-    PairLaw(const ParticleStore& P, const SolverSettings& st, const Kernel<Shape>& K)
-        : P(P),
-          K(K),
+    PairLaw(const ParticleStore& P, const SolverSettings& st, const Kernel<Shape>& K,
+            const float* repels)
+        : K(K),
+          vx(P.vx.data()),
+          vy(P.vy.data()),
+          vz(P.vz.data()),
+          rho(P.rho.data()),
+          p_rho2(P.p_rho2.data()),
+          eta(P.eta.data()),
+          nx(P.nx.data()),
+          ny(P.ny.data()),
+          nz(P.nz.data()),
+          depth(P.depth.data()),
+          repels(repels),
           m(P.mass),
           alpha(st.artificial_viscosity_alpha),
           c0(st.c0_m_s),
           eta_b(st.eta_b_Pa_s),
           d_r(st.repulsion_D_m_s2),
           l0(st.repulsion_l0_m > 0.0 ? st.repulsion_l0_m : st.dx_m),
-          eps2(0.01 * K.h * K.h),
-          repulsive(st.repulsive_groups) {}
+          eps2(0.01 * K.h * K.h) {}
 
     // The fields of fluid particle i the pair law reads, loaded once for all its pairs.
     struct Own {
       double vx, vy, vz, p_rho2, rho, eta;
     };
     Own own(std::uint32_t i) const {
-      return {P.vx[i], P.vy[i], P.vz[i], P.p_rho2[i], P.rho[i], Fx::rates ? P.eta[i] : eta_b};
+      return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], Fx::rates ? eta[i] : eta_b};
     }
 
-    // Adds to a (m/s^2) the pair acceleration of fluid particle i (fields o) due to j (a boundary
-    // particle when Wall); for a fluid j the acceleration of j due to i is exactly its negative.
-    // Returns v_ij . grad_i W_ij (1/(m^3 s)), the continuity term of either particle over the
-    // other's volume (eq. 15). x_ij = (dx, dy, dz), 0 < r2 < support^2.
+    // One pair's terms: the acceleration (m/s^2) of fluid particle i due to j, and
+    // c = v_ij . grad_i W_ij (1/(m^3 s)), the continuity term of either particle over the other's
+    // volume (eq. 15). For a fluid j the acceleration of j due to i is exactly the negative.
+    struct Term {
+      double ax, ay, az, c;
+    };
+
+    // The terms of fluid particle i (fields o) and particle j (a boundary particle when Wall),
+    // x_ij = (dx, dy, dz), 0 < r2 < support^2. Written without branches, so that the passes can
+    // evaluate a buffer of pairs in SIMD lanes.
     template <bool Wall>
-    double add(const Own& o, std::uint32_t j, double dx, double dy, double dz, double r2,
-               double a[3]) const {
+    Term term(const Own& o, std::uint32_t j, double dx, double dy, double dz, double r2) const {
       const double rij = std::sqrt(r2);
       const double f = K.grad_factor(rij);  // grad_i W_ij = f x_ij
-      const double dvx = o.vx - P.vx[j], dvy = o.vy - P.vy[j], dvz = o.vz - P.vz[j];
+      const double dvx = o.vx - vx[j], dvy = o.vy - vy[j], dvz = o.vz - vz[j];
       const double vdx = dvx * dx + dvy * dy + dvz * dz;
       // isotropic part of sigma_i / rho_i^2 + sigma_j / rho_j^2 (eq. 17)
-      double iso = -(o.p_rho2 + P.p_rho2[j]);
+      double iso = -(o.p_rho2 + p_rho2[j]);
       if constexpr (Fx::artificial_viscosity)
-        iso -= artificial_viscosity(alpha, c0, K.h, vdx, r2, 0.5 * (o.rho + P.rho[j]));
+        iso -= artificial_viscosity(alpha, c0, K.h, vdx, r2, 0.5 * (o.rho + rho[j]));
       const double mf = m * f;
-      a[0] += mf * iso * dx, a[1] += mf * iso * dy, a[2] += mf * iso * dz;
+      double kx = mf * iso;  // the acceleration is kx x_ij + kv v_ij
+      double kv = 0.0;
       if constexpr (Fx::viscous) {
         // div(2 eta e_dot) / rho by the Morris et al. (1997) pair operator with the pair
         // viscosity eta_i + eta_j (a wall pair takes the fluid's) and, for walls, the no-slip
         // factor: dissipative for every pair (docs/theory.md).
         double eta_sum = 2.0 * eta_b;
-        if constexpr (Fx::rates) eta_sum = o.eta + (Wall ? o.eta : P.eta[j]);
-        double k = mf * eta_sum * r2 / (o.rho * P.rho[j] * (r2 + eps2));
-        if constexpr (Wall) k *= wall_factor(P, j, dx, dy, dz);
-        a[0] += k * dvx, a[1] += k * dvy, a[2] += k * dvz;
+        if constexpr (Fx::rates) eta_sum = o.eta + (Wall ? o.eta : eta[j]);
+        kv = mf * eta_sum * r2 / (o.rho * rho[j] * (r2 + eps2));
+        if constexpr (Wall)
+          kv *= no_slip_factor(dx * nx[j] + dy * ny[j] + dz * nz[j] - depth[j], depth[j]);
       }
-      if constexpr (Fx::repulsion && Wall) {
-        if (P.group[j] < 64 && ((repulsive >> P.group[j]) & 1u)) {
-          const double k = repulsion_factor(d_r, l0, rij);
-          a[0] += k * dx, a[1] += k * dy, a[2] += k * dz;
-        }
-      }
-      return f * vdx;
+      if constexpr (Fx::repulsion && Wall) kx += repels[j] * repulsion_factor(d_r, l0, rij);
+      return {kx * dx + kv * dvx, kx * dy + kv * dvy, kx * dz + kv * dvz, f * vdx};
     }
 
-    const ParticleStore& P;
-    const Kernel<Shape>& K;
+    // The terms of fluid particle i (fields o) and each neighbour of a chunk, into buffers: a
+    // loop without branches or stores the law reads, which the compiler runs in SIMD lanes.
+    struct Terms {
+      double ax[detail::Near::capacity], ay[detail::Near::capacity], az[detail::Near::capacity],
+          c[detail::Near::capacity];
+    };
+    template <bool Wall>
+    void terms(const Own& o, const detail::Near& nb, std::uint32_t m, Terms& out) const {
+      terms_loop<Wall>(*this, o, m, nb.j, nb.dx, nb.dy, nb.dz, nb.r2, out.ax, out.ay, out.az,
+                       out.c);
+    }
+    // The loop itself, apart: its restrict-qualified parameters tell the compiler that the
+    // buffers alias nothing else, and the law comes by value.
+    template <bool Wall>
+    [[gnu::noinline]] static void terms_loop(const PairLaw law, const Own o, std::uint32_t m,
+                                             const std::uint32_t* __restrict j,
+                                             const double* __restrict dx,
+                                             const double* __restrict dy,
+                                             const double* __restrict dz,
+                                             const double* __restrict r2, double* __restrict ax,
+                                             double* __restrict ay, double* __restrict az,
+                                             double* __restrict c) {
+      for (std::uint32_t k = 0; k < m; ++k) {
+        const Term t = law.template term<Wall>(o, j[k], dx[k], dy[k], dz[k], r2[k]);
+        ax[k] = t.ax, ay[k] = t.ay, az[k] = t.az, c[k] = t.c;
+      }
+    }
+
+    // Kept by value, with the fields as plain pointers: a pass's own buffers cannot alias them.
+    const Kernel<Shape> K;
+    const double *vx, *vy, *vz, *rho, *p_rho2, *eta, *nx, *ny, *nz, *depth;
+    const float* repels;  // 1 for a boundary particle of a repulsive group, else 0
     double m, alpha, c0, eta_b, d_r, l0, eps2;
-    std::uint64_t repulsive;
   };
 
   static void run(Solver& s) {
@@ -247,7 +311,7 @@ struct StepKernel {
     if constexpr (Fx::rates) s.times_.rates_s += t4 - t3;  // compiled out without the pass
 
     // 5. continuity (15) and momentum (17)
-    const PairLaw law(P, st, K);
+    const PairLaw law(P, st, K, im.repels.data());
     forces_pass(P, list, law, K, st);
     if (s.probe_requested_) {
       probe_pass(s, law, K);
@@ -366,6 +430,43 @@ struct StepKernel {
     }
   }
 
+  // What the strain-rate pass reads of a pair.
+  struct RatesLaw {
+    Kernel<Shape> K;
+    const double *vx, *vy, *vz, *vol, *nx, *ny, *nz, *depth;
+  };
+  // The 6 symmetric velocity-gradient terms of a chunk of pairs: u x_ij with u = (v_j - v_i) f
+  // (grad_i W_ij = f x_ij): xx, yy, zz, xy + yx, xz + zx, yz + zy. A wall's carry its volume and
+  // the no-slip factor of its mirrored velocity already.
+  struct RatesTerms {
+    double s[6][detail::Near::capacity];
+  };
+  template <bool Wall>
+  [[gnu::noinline]] static void rates_loop(const RatesLaw law, const double v_i[3],
+                                           std::uint32_t m, const std::uint32_t* __restrict j,
+                                           const double* __restrict dx,
+                                           const double* __restrict dy,
+                                           const double* __restrict dz,
+                                           const double* __restrict r2,
+                                           RatesTerms& __restrict out) {
+    const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
+    double(&s)[6][detail::Near::capacity] = out.s;
+    for (std::uint32_t k = 0; k < m; ++k) {
+      const std::uint32_t jk = j[k];
+      double f = law.K.grad_factor(std::sqrt(r2[k]));
+      if constexpr (Wall) {
+        const double d_fluid = dx[k] * law.nx[jk] + dy[k] * law.ny[jk] + dz[k] * law.nz[jk] -
+                               law.depth[jk];
+        f *= no_slip_factor(d_fluid, law.depth[jk]) * law.vol[jk];
+      }
+      const double ux = (law.vx[jk] - vxi) * f, uy = (law.vy[jk] - vyi) * f,
+                   uz = (law.vz[jk] - vzi) * f;
+      s[0][k] = ux * dx[k], s[1][k] = uy * dy[k], s[2][k] = uz * dz[k];
+      s[3][k] = ux * dy[k] + uy * dx[k], s[4][k] = ux * dz[k] + uz * dx[k];
+      s[5][k] = uy * dz[k] + uz * dy[k];
+    }
+  }
+
   // Strain rate (eqs. 2-4, SPH gradient of v) and the effective viscosity of every fluid
   // particle: regularised Bingham / Drucker–Prager (eqs. 1, 6, laws.hpp) with a yield stress,
   // plus the Smagorinsky eddy viscosity with the closure; walls enter with their no-slip
@@ -381,40 +482,34 @@ struct StepKernel {
     // pair gives them from u = (v_j - v_i) f and x_ij to both particles, over the other's volume.
     acc.resize(6 * std::size_t{nf});
     double* sym = acc.data();
+    const RatesLaw rl{K, P.vx.data(), P.vy.data(), P.vz.data(), P.vol.data(), P.nx.data(),
+                      P.ny.data(), P.nz.data(), P.depth.data()};
     double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
     {
 #pragma omp for schedule(static)
       for (std::size_t k = 0; k < 6 * std::size_t{nf}; ++k) sym[k] = 0.0;
-      // u x_ij: xx, yy, zz, xy + yx, xz + zx, yz + zy
-      auto pair_terms = [](const double u[3], double dx, double dy, double dz, double t[6]) {
-        t[0] = u[0] * dx, t[1] = u[1] * dy, t[2] = u[2] * dz;
-        t[3] = u[0] * dy + u[1] * dx, t[4] = u[0] * dz + u[2] * dx, t[5] = u[1] * dz + u[2] * dy;
-      };
+      RatesTerms t;
       detail::for_each_coloured(L, [&](std::uint32_t i) {
-        const double vxi = P.vx[i], vyi = P.vy[i], vzi = P.vz[i], vol_i = P.vol[i];
+        const double v_i[3] = {P.vx[i], P.vy[i], P.vz[i]};
+        const double vol_i = P.vol[i];
         double l[6] = {};
-        detail::for_each_listed(
-            P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
-            [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-              const double f = K.grad_factor(std::sqrt(r2));
-              const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
-              double t[6];
-              pair_terms(u, dx, dy, dz, t);
-              const double vol_j = P.vol[j];
-              double* sj = sym + 6 * std::size_t{j};
-              for (int k = 0; k < 6; ++k) l[k] += vol_j * t[k], sj[k] += vol_i * t[k];
-            });
-        detail::for_each_listed(
-            P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
-            [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-              const double f =
-                  wall_factor(P, j, dx, dy, dz) * P.vol[j] * K.grad_factor(std::sqrt(r2));
-              const double u[3] = {(P.vx[j] - vxi) * f, (P.vy[j] - vyi) * f, (P.vz[j] - vzi) * f};
-              double t[6];
-              pair_terms(u, dx, dy, dz, t);
-              for (int k = 0; k < 6; ++k) l[k] += t[k];
-            });
+        detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                rates_loop<false>(rl, v_i, m, nb.j, nb.dx, nb.dy, nb.dz, nb.r2, t);
+                                for (std::uint32_t k = 0; k < m; ++k) {
+                                  const double vol_j = P.vol[nb.j[k]];
+                                  double* sj = sym + 6 * std::size_t{nb.j[k]};
+                                  for (int c = 0; c < 6; ++c)
+                                    l[c] += vol_j * t.s[c][k], sj[c] += vol_i * t.s[c][k];
+                                }
+                              });
+        detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                rates_loop<true>(rl, v_i, m, nb.j, nb.dx, nb.dy, nb.dz, nb.r2, t);
+                                for (std::uint32_t k = 0; k < m; ++k)
+                                  for (int c = 0; c < 6; ++c) l[c] += t.s[c][k];
+                              });
         double* si = sym + 6 * std::size_t{i};
         for (int k = 0; k < 6; ++k) si[k] += l[k];
       });
@@ -449,6 +544,7 @@ struct StepKernel {
     double* ay = P.ay.data();
     double* az = P.az.data();
     double* cont = P.drho.data();  // sum of V_j v_ij . grad_i W_ij, then rho_i times it
+    const double* vol = P.vol.data();
 #pragma omp parallel
     {
 #pragma omp for schedule(static) nowait
@@ -459,25 +555,29 @@ struct StepKernel {
         const typename PairLaw::Own o = law.own(i);
         double a[3] = {0.0, 0.0, 0.0};
         double cont_i = 0.0;
-        const double vol_i = P.vol[i];
-        detail::for_each_listed(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
-                                [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                  if (r2 == 0.0) return;  // coincident: no direction
-                                  double da[3] = {0.0, 0.0, 0.0};
-                                  const double c =
-                                      law.template add<false>(o, j, dx, dy, dz, r2, da);
-                                  a[0] += da[0], a[1] += da[1], a[2] += da[2];
-                                  ax[j] -= da[0], ay[j] -= da[1], az[j] -= da[2];
-                                  cont_i += P.vol[j] * c;
-                                  cont[j] += vol_i * c;
-                                });
-        detail::for_each_listed(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
-                                [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-                                  if (r2 == 0.0) return;
-                                  const double c = law.template add<true>(o, j, dx, dy, dz, r2, a);
-                                  cont_i += P.vol[j] * c;
-                                  cont[j] += vol_i * c;
-                                });
+        const double vol_i = vol[i];
+        // per chunk: the pair terms into buffers (SIMD lanes), then the sums in list order
+        typename PairLaw::Terms t;
+        detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                law.template terms<false>(o, nb, m, t);
+                                for (std::uint32_t k = 0; k < m; ++k) {
+                                  const std::uint32_t j = nb.j[k];
+                                  a[0] += t.ax[k], a[1] += t.ay[k], a[2] += t.az[k];
+                                  ax[j] -= t.ax[k], ay[j] -= t.ay[k], az[j] -= t.az[k];
+                                  cont_i += vol[j] * t.c[k];
+                                  cont[j] += vol_i * t.c[k];
+                                }
+                              });
+        detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                law.template terms<true>(o, nb, m, t);
+                                for (std::uint32_t k = 0; k < m; ++k) {
+                                  a[0] += t.ax[k], a[1] += t.ay[k], a[2] += t.az[k];
+                                  cont_i += vol[nb.j[k]] * t.c[k];
+                                  cont[nb.j[k]] += vol_i * t.c[k];
+                                }
+                              });
         ax[i] += a[0], ay[i] += a[1], az[i] += a[2];
         cont[i] += cont_i;
       });
@@ -559,9 +659,10 @@ struct StepKernel {
                        dz = (P.z[i] + rg[r].sz) - P.z[j];
           const double r2 = dx * dx + dy * dy + dz * dz;
           if (r2 >= K.support2 || r2 == 0.0) continue;
-          double a[3] = {0.0, 0.0, 0.0};
-          law.template add<true>(law.own(i), j, dx, dy, dz, r2, a);
-          for (int k = 0; k < 3; ++k) probe.force_N[k] -= P.mass * a[k];
+          const typename PairLaw::Term t = law.template term<true>(law.own(i), j, dx, dy, dz, r2);
+          probe.force_N[0] -= P.mass * t.ax;
+          probe.force_N[1] -= P.mass * t.ay;
+          probe.force_N[2] -= P.mass * t.az;
           const double w = P.vol[i] * K.w(std::sqrt(r2));
           vel_num[3 * g] += w * P.vx[i];
           vel_num[3 * g + 1] += w * P.vy[i];

@@ -2,6 +2,7 @@
 // SPH smoothing kernels in 3-D (MODEL.md §2). Each kernel is a stateless policy type with the
 // dimensionless shape f(q), q = r / h, so that W(r, h) = sigma / h^3 * f(q) with compact support
 // r < 2h. The neighbour loops take the kernel as a template parameter: no per-pair dispatch.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string_view>
@@ -12,50 +13,49 @@ enum class KernelKind { cubic_spline, wendland_c2 };
 
 std::string_view to_string(KernelKind kind);
 
-// Cubic B-spline, Monaghan & Lattanzio (1985), 3-D normalisation sigma = 1 / pi.
+// Cubic B-spline, Monaghan & Lattanzio (1985), 3-D normalisation sigma = 1 / pi:
+//   f(q) = 1 - 3/2 q^2 + 3/4 q^3 (q < 1),  (2 - q)^3 / 4 (1 <= q < 2),  0 beyond.
+// The inner polynomial lies below the outer one for q < 1 (by (1 - q)^3) and above it beyond
+// (by (q - 1)^3, and above 0 past q = 2), so the piecewise function is the smaller of the two,
+// each evaluated exactly as in the piecewise form; likewise for f'(q) / q. The pair loops thus
+// evaluate the kernel without a branch.
 struct CubicSpline {
   static constexpr double support_over_h = 2.0;
   static constexpr double sigma = 1.0 / std::numbers::pi;
 
   static constexpr double f(double q) {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q < 2.0) {
-      const double a = 2.0 - q;
-      return 0.25 * a * a * a;
-    }
-    return 0.0;
+    const double a = std::max(2.0 - q, 0.0);
+    return std::min(1.0 - 1.5 * q * q + 0.75 * q * q * q, 0.25 * a * a * a);
   }
-  // f'(q) / q: finite at q = 0, so that grad W = x_ij * sigma / h^5 * (f'(q) / q).
+  // f'(q) / q: -3 + 9/4 q (q < 1), -3/4 (2 - q)^2 / q (1 <= q < 2), 0 beyond; finite at q = 0,
+  // so that grad W = x_ij * sigma / h^5 * (f'(q) / q). The inner line lies below the outer
+  // branch, taken with max(q, 1) in the denominator, for q < 1 (by 3/4 q (1 - q)) and above it
+  // beyond (by 3 (q - 1)^2 / q).
   static constexpr double df_over_q(double q) {
-    if (q < 1.0) return -3.0 + 2.25 * q;
-    if (q < 2.0) {
-      const double a = 2.0 - q;
-      return -0.75 * a * a / q;
-    }
-    return 0.0;
+    const double a = std::max(2.0 - q, 0.0);
+    return std::min(-3.0 + 2.25 * q, -0.75 * a * a / std::max(q, 1.0));
   }
 };
 
 // Wendland C2, Wendland (1995); 3-D normalisation sigma = 21 / (16 pi) for support 2h
 // (Dehnen & Aly 2012, table 1).
+// Zero beyond q = 2 by the clamp of 1 - q / 2 at 0.
 struct WendlandC2 {
   static constexpr double support_over_h = 2.0;
   static constexpr double sigma = 21.0 / (16.0 * std::numbers::pi);
 
   static constexpr double f(double q) {
-    if (q >= 2.0) return 0.0;
-    const double a = 1.0 - 0.5 * q;
+    const double a = std::max(1.0 - 0.5 * q, 0.0);
     const double a2 = a * a;
     return a2 * a2 * (2.0 * q + 1.0);
   }
   static constexpr double df_over_q(double q) {
-    if (q >= 2.0) return 0.0;
-    const double a = 1.0 - 0.5 * q;
+    const double a = std::max(1.0 - 0.5 * q, 0.0);
     return -5.0 * a * a * a;
   }
 };
 
-// A kernel bound to a smoothing length h (m). Evaluations are inline and branch only on q.
+// A kernel bound to a smoothing length h (m). Evaluations are inline and do not branch.
 template <class Shape>
 struct Kernel {
   explicit Kernel(double h_m)

@@ -71,8 +71,7 @@ struct SmagorinskyClosure {
 //   Pi_ij = -alpha c0 mu_ij / rho_mean,  mu_ij = h v_ij . x_ij / (r^2 + 0.01 h^2)
 inline double artificial_viscosity(double alpha, double c0, double h, double vx_dot_x, double r2,
                                    double rho_mean) {
-  if (vx_dot_x >= 0.0) return 0.0;
-  return -alpha * c0 * h * vx_dot_x / ((r2 + 0.01 * h * h) * rho_mean);
+  return -alpha * c0 * h * std::min(vx_dot_x, 0.0) / ((r2 + 0.01 * h * h) * rho_mean);
 }
 
 // No-slip factor of Morris, Fox & Zhu (1997) for the viscous terms between fluid particle i at
@@ -89,10 +88,9 @@ inline double no_slip_factor(double d_fluid, double d_wall) {
 
 // Boundary repulsion, eq. 19: acceleration factor (1/s^2) such that the acceleration of the
 // fluid particle is factor * x_ij, with x_ij pointing from the boundary particle to the fluid.
-//   a = D_r (l0 / l - 1) x_ij / l   for l < l0
+//   a = D_r (l0 / l - 1) x_ij / l   for l < l0, 0 beyond; l > 0.
 inline double repulsion_factor(double d_r, double l0, double l) {
-  if (l >= l0 || l <= 0.0) return 0.0;
-  return d_r * (l0 / l - 1.0) / l;
+  return d_r * std::max(l0 / l - 1.0, 0.0) / l;
 }
 
 }  // namespace pierflow::sph
