@@ -63,21 +63,6 @@ struct Solver::Impl {
 
 namespace detail {
 
-// Calls f(j, dx, dy, dz, r2) for every particle j of the ranges within the support of the
-// point (xi, yi, zi); x_ij = (dx, dy, dz) = x_i - (x_j + shift).
-template <class F>
-inline void for_each_neighbour(const ParticleStore& P, double xi, double yi, double zi,
-                               const NeighbourRange* rg, int nr, double support2, F&& f) {
-  for (int r = 0; r < nr; ++r) {
-    const double sx = xi - rg[r].sx, sy = yi - rg[r].sy, sz = zi - rg[r].sz;
-    for (std::uint32_t j = rg[r].begin; j < rg[r].end; ++j) {
-      const double dx = sx - P.x[j], dy = sy - P.y[j], dz = sz - P.z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < support2) f(j, dx, dy, dz, r2);
-    }
-  }
-}
-
 // The listed neighbours of one particle within the support, a chunk at a time: x_ij = x_i -
 // (x_j + image shift) and r2 = |x_ij|^2, 0 < r2 < support^2, in list order.
 struct Near {
@@ -136,19 +121,67 @@ inline void for_each_listed(const ParticleStore& P, const NeighbourList& L, std:
   });
 }
 
-// Calls visit(i) for every active fluid particle in the colour schedule of the lists: the
-// tasks of one colour shared among the threads, the colours one after the other. Must be called
-// by every thread of a parallel region.
+// Calls f(near, m) for the particles j of the ranges within the support of the point
+// (xi, yi, zi), r2 < support^2 (a particle of the ranges at the point itself included), m <=
+// Near::capacity at a time, in range order; x_ij = (dx, dy, dz) = x_i - (x_j + shift).
+template <class F>
+inline void for_each_in_ranges(const ParticleStore& P, double xi, double yi, double zi,
+                               const NeighbourRange* rg, int nr, double support2, F&& f) {
+  Near near;
+  std::uint32_t m = 0;
+  for (int r = 0; r < nr; ++r) {
+    const double sx = xi - rg[r].sx, sy = yi - rg[r].sy, sz = zi - rg[r].sz;
+    for (std::uint32_t j = rg[r].begin; j < rg[r].end; ++j) {
+      const double dx = sx - P.x[j], dy = sy - P.y[j], dz = sz - P.z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      near.j[m] = j, near.dx[m] = dx, near.dy[m] = dy, near.dz[m] = dz, near.r2[m] = r2;
+      m += static_cast<std::uint32_t>(r2 < support2);
+      if (m == Near::capacity) f(near, m), m = 0;
+    }
+  }
+  if (m > 0) f(near, m);
+}
+
+// Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
+// of one colour shared among the threads, the colours one after the other. Each thread takes a
+// contiguous share of a colour's tasks, balanced by the list entries and particles they hold, so
+// that a thread keeps to the same part of the domain from colour to colour (its particles stay
+// in its own cache; tasks of one colour write disjoint particles, so any share gives the same
+// sums). Must be called by every thread of a parallel region.
 template <class F>
 inline void for_each_coloured(const NeighbourList& L, F&& visit) {
+  const int nt = omp_get_num_threads(), me = omp_get_thread_num();
+  auto weight = [&](std::uint32_t t) {
+    std::size_t w = 0;
+    for (const NeighbourList::Run& run : L.task_runs(t))
+      w += (run.end - run.begin) + (L.fluid_end(run.end - 1) - L.fluid_first(run.begin));
+    return w;
+  };
   for (std::size_t c = 0; c < L.colours(); ++c) {
     const std::uint32_t tb = L.colour_first(c), te = L.colour_first(c + 1);
-#pragma omp for schedule(dynamic, 1)
-    for (std::uint32_t t = tb; t < te; ++t) {
+    std::uint32_t mine_b = tb, mine_e = te;
+    if (nt > 1) {
+      std::size_t total = 0;
+      for (std::uint32_t t = tb; t < te; ++t) total += weight(t);
+      // thread k takes the tasks whose starting weight lies in [k, k + 1) total / nt
+      std::size_t before = 0;
+      mine_b = mine_e = te;
+      for (std::uint32_t t = tb; t < te; ++t) {
+        const std::size_t share = before * static_cast<std::size_t>(nt) / std::max<std::size_t>(total, 1);
+        if (share >= static_cast<std::size_t>(me) && mine_b == te) mine_b = t;
+        if (share >= static_cast<std::size_t>(me) + 1) {
+          mine_e = t;
+          break;
+        }
+        before += weight(t);
+      }
+    }
+    for (std::uint32_t t = mine_b; t < mine_e; ++t) {
       for (const NeighbourList::Run& run : L.task_runs(t)) {
         for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
       }
     }
+#pragma omp barrier
   }
 }
 
@@ -362,6 +395,18 @@ struct StepKernel {
     s.times_.integrate_s += omp_get_wtime() - t5;
   }
 
+  // Kernel weights W_ij and W_ij / rho_j of a chunk of pairs (SIMD lanes, see PairLaw::terms).
+  [[gnu::noinline]] static void weights_loop(const Kernel<Shape> K, std::uint32_t m,
+                                             const std::uint32_t* __restrict j,
+                                             const double* __restrict r2,
+                                             const double* __restrict rho, double* __restrict w,
+                                             double* __restrict w_rho) {
+    for (std::uint32_t k = 0; k < m; ++k) {
+      w[k] = K.w(std::sqrt(r2[k]));
+      w_rho[k] = w[k] / rho[j[k]];
+    }
+  }
+
   // Shepard filter (eq. 18) of the fluid (over its half lists) and of every boundary particle
   // (over the cells: the filter smooths walls among themselves too, which keeps the inner layers,
   // out of the fluid's reach, in step with the outer ones that carry the wall pressure).
@@ -377,33 +422,37 @@ struct StepKernel {
     double* num = acc.data();  // sum of W_ij (m cancels), then of W_ij / rho_j
     double* den = acc.data() + nf;
     const double w0 = K.w(0.0);
+    const double* rho = P.rho.data();
 #pragma omp parallel
     {
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < nf; ++i) num[i] = w0, den[i] = w0 / P.rho[i];
+      double w[detail::Near::capacity], w_rho[detail::Near::capacity];  // W_ij, W_ij / rho_j
       detail::for_each_coloured(L, [&](std::uint32_t i) {
         const double inv_rho_i = 1.0 / P.rho[i];
         double num_i = 0.0, den_i = 0.0;
-        detail::for_each_listed(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
-                                [&](std::uint32_t j, double, double, double, double r2) {
-                                  const double w = K.w(std::sqrt(r2));
-                                  num_i += w, den_i += w / P.rho[j];
-                                  num[j] += w, den[j] += w * inv_rho_i;
-                                });
-        detail::for_each_listed(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
-                                [&](std::uint32_t j, double, double, double, double r2) {
-                                  const double w = K.w(std::sqrt(r2));
-                                  num_i += w, den_i += w / P.rho[j];
-                                });
+        detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+                                for (std::uint32_t k = 0; k < m; ++k) {
+                                  num_i += w[k], den_i += w_rho[k];
+                                  num[nb.j[k]] += w[k], den[nb.j[k]] += w[k] * inv_rho_i;
+                                }
+                              });
+        detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+                                for (std::uint32_t k = 0; k < m; ++k)
+                                  num_i += w[k], den_i += w_rho[k];
+                              });
         num[i] += num_i, den[i] += den_i;
       });
 #pragma omp for schedule(static) nowait
       for (std::uint32_t i = 0; i < nf; ++i) filtered[i] = num[i] / den[i];
       double wnum = 0.0, wden = 0.0;
-      auto add = [&](std::uint32_t j, double, double, double, double r2) {
-        const double w = K.w(std::sqrt(r2));
-        wnum += w;
-        wden += w / P.rho[j];
+      auto add = [&](const detail::Near& nb, std::uint32_t m) {
+        weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+        for (std::uint32_t k = 0; k < m; ++k) wnum += w[k], wden += w_rho[k];
       };
       NeighbourRange fr[CellGrid::max_ranges], wr[CellGrid::max_ranges];
 #pragma omp for schedule(dynamic, 16)
@@ -414,8 +463,8 @@ struct StepKernel {
         const int nwr = wg.neighbour_ranges(c, wr, wall_offset);
         for (std::uint32_t i = wb; i < we; ++i) {
           wnum = wden = 0.0;  // itself comes with the wall ranges
-          detail::for_each_neighbour(P, P.x[i], P.y[i], P.z[i], fr, nfr, K.support2, add);
-          detail::for_each_neighbour(P, P.x[i], P.y[i], P.z[i], wr, nwr, K.support2, add);
+          detail::for_each_in_ranges(P, P.x[i], P.y[i], P.z[i], fr, nfr, K.support2, add);
+          detail::for_each_in_ranges(P, P.x[i], P.y[i], P.z[i], wr, nwr, K.support2, add);
           filtered[i] = wnum / wden;
         }
       }
@@ -691,16 +740,18 @@ struct StepKernel {
     const double* xb = s.impl_->xb.data();
     const double* yb = s.impl_->yb.data();
     const double* zb = s.impl_->zb.data();
+    auto healthy = [&](double rho) {
+      return std::isfinite(rho) && std::abs(rho / rho0 - 1.0) <= max_dev;
+    };
     std::size_t bad = n;   // lowest index failing the health check
     std::size_t left = 0;  // fluid particles that left the domain in this step
     double move2 = 0.0;    // largest squared displacement since the lists were built
-#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : left) \
-    reduction(max : move2)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i >= nf && i < wall_begin) continue;  // left the domain earlier: inert
-      P.rho_half[i] += kick * P.drho[i];
-      P.rho[i] = P.rho_half[i] + half * P.drho[i];
-      if (i < nf) {
+#pragma omp parallel reduction(min : bad) reduction(+ : left) reduction(max : move2)
+    {
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < nf; ++i) {
+        P.rho_half[i] += kick * P.drho[i];
+        P.rho[i] = P.rho_half[i] + half * P.drho[i];
         P.vhx[i] += kick * P.ax[i], P.vhy[i] += kick * P.ay[i], P.vhz[i] += kick * P.az[i];
         P.x[i] += dt * P.vhx[i], P.y[i] += dt * P.vhy[i], P.z[i] += dt * P.vhz[i];
         P.vx[i] = P.vhx[i] + half * P.ax[i];
@@ -709,15 +760,22 @@ struct StepKernel {
         const double mx = P.x[i] - xb[i], my = P.y[i] - yb[i], mz = P.z[i] - zb[i];
         move2 = std::max(move2, mx * mx + my * my + mz * mz);
         left += outside(dom, P.x[i], P.y[i], P.z[i]);
-      } else if (P.rho[i] < rho0) {
-        // A wall never pulls fluid towards it: its density stays at or above rho0 [choice].
-        P.rho_half[i] = std::max(P.rho_half[i], rho0);
-        P.rho[i] = rho0;
+        const bool ok = detail::finite_all(P.x[i], P.y[i], P.z[i]) &&
+                        detail::finite_all(P.vx[i], P.vy[i], P.vz[i]) && healthy(P.rho[i]);
+        if (!ok) bad = std::min(bad, i);
       }
-      const bool ok = detail::finite_all(P.x[i], P.y[i], P.z[i]) &&
-                      detail::finite_all(P.vx[i], P.vy[i], P.vz[i]) && std::isfinite(P.rho[i]) &&
-                      std::abs(P.rho[i] / rho0 - 1.0) <= max_dev;
-      if (!ok) bad = std::min(bad, i);
+      // boundary particles: only the density evolves (dynamic boundary, MODEL.md §3)
+#pragma omp for schedule(static)
+      for (std::size_t i = wall_begin; i < n; ++i) {
+        P.rho_half[i] += kick * P.drho[i];
+        P.rho[i] = P.rho_half[i] + half * P.drho[i];
+        if (P.rho[i] < rho0) {
+          // A wall never pulls fluid towards it: its density stays at or above rho0 [choice].
+          P.rho_half[i] = std::max(P.rho_half[i], rho0);
+          P.rho[i] = rho0;
+        }
+        if (!healthy(P.rho[i])) bad = std::min(bad, i);
+      }
     }
     s.dt_s_ = dt;
     s.time_s_ += dt;
