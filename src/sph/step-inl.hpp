@@ -204,6 +204,7 @@ struct StepKernel {
           vy(P.vy.data()),
           vz(P.vz.data()),
           rho(P.rho.data()),
+          vol(P.vol.data()),
           p_rho2(P.p_rho2.data()),
           eta(P.eta.data()),
           nx(P.nx.data()),
@@ -221,10 +222,10 @@ struct StepKernel {
 
     // The fields of fluid particle i the pair law reads, loaded once for all its pairs.
     struct Own {
-      double vx, vy, vz, p_rho2, rho, eta;
+      double vx, vy, vz, p_rho2, rho, eta, vol;
     };
     Own own(std::uint32_t i) const {
-      return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], Fx::rates ? eta[i] : eta_b};
+      return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], Fx::rates ? eta[i] : eta_b, vol[i]};
     }
 
     // One pair's terms: the acceleration (m/s^2) of fluid particle i due to j, and
@@ -266,35 +267,27 @@ struct StepKernel {
 
     // The terms of fluid particle i (fields o) and each neighbour of a chunk, into buffers: a
     // loop without branches or stores the law reads, which the compiler runs in SIMD lanes.
+    // The buffers also carry the continuity terms of i and of j, c V_j and c V_i.
     struct Terms {
       double ax[detail::Near::capacity], ay[detail::Near::capacity], az[detail::Near::capacity],
-          c[detail::Near::capacity];
+          ci[detail::Near::capacity], cj[detail::Near::capacity];
     };
-    template <bool Wall>
-    void terms(const Own& o, const detail::Near& nb, std::uint32_t m, Terms& out) const {
-      terms_loop<Wall>(*this, o, m, nb.j, nb.dx, nb.dy, nb.dz, nb.r2, out.ax, out.ay, out.az,
-                       out.c);
-    }
-    // The loop itself, apart: its restrict-qualified parameters tell the compiler that the
+    // The loop is a function apart: its restrict-qualified parameters tell the compiler that the
     // buffers alias nothing else, and the law comes by value.
     template <bool Wall>
-    [[gnu::noinline]] static void terms_loop(const PairLaw law, const Own o, std::uint32_t m,
-                                             const std::uint32_t* __restrict j,
-                                             const double* __restrict dx,
-                                             const double* __restrict dy,
-                                             const double* __restrict dz,
-                                             const double* __restrict r2, double* __restrict ax,
-                                             double* __restrict ay, double* __restrict az,
-                                             double* __restrict c) {
+    [[gnu::noinline]] static void terms(const PairLaw law, const Own o, const detail::Near& nb,
+                                        std::uint32_t m, Terms& __restrict out) {
       for (std::uint32_t k = 0; k < m; ++k) {
-        const Term t = law.template term<Wall>(o, j[k], dx[k], dy[k], dz[k], r2[k]);
-        ax[k] = t.ax, ay[k] = t.ay, az[k] = t.az, c[k] = t.c;
+        const std::uint32_t j = nb.j[k];
+        const Term t = law.template term<Wall>(o, j, nb.dx[k], nb.dy[k], nb.dz[k], nb.r2[k]);
+        out.ax[k] = t.ax, out.ay[k] = t.ay, out.az[k] = t.az;
+        out.ci[k] = law.vol[j] * t.c, out.cj[k] = o.vol * t.c;
       }
     }
 
     // Kept by value, with the fields as plain pointers: a pass's own buffers cannot alias them.
     const Kernel<Shape> K;
-    const double *vx, *vy, *vz, *rho, *p_rho2, *eta, *nx, *ny, *nz, *depth;
+    const double *vx, *vy, *vz, *rho, *vol, *p_rho2, *eta, *nx, *ny, *nz, *depth;
     const float* repels;  // 1 for a boundary particle of a repulsive group, else 0
     double m, alpha, c0, eta_b, d_r, l0, eps2;
   };
@@ -434,10 +427,12 @@ struct StepKernel {
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
                                 weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+                                double nu = num_i, de = den_i;  // in registers
                                 for (std::uint32_t k = 0; k < m; ++k) {
-                                  num_i += w[k], den_i += w_rho[k];
+                                  nu += w[k], de += w_rho[k];
                                   num[nb.j[k]] += w[k], den[nb.j[k]] += w[k] * inv_rho_i;
                                 }
+                                num_i = nu, den_i = de;
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
@@ -484,35 +479,37 @@ struct StepKernel {
     Kernel<Shape> K;
     const double *vx, *vy, *vz, *vol, *nx, *ny, *nz, *depth;
   };
-  // The 6 symmetric velocity-gradient terms of a chunk of pairs: u x_ij with u = (v_j - v_i) f
-  // (grad_i W_ij = f x_ij): xx, yy, zz, xy + yx, xz + zx, yz + zy. A wall's carry its volume and
-  // the no-slip factor of its mirrored velocity already.
+  // The 6 symmetric velocity-gradient terms of a chunk of pairs, t = u x_ij with
+  // u = (v_j - v_i) f (grad_i W_ij = f x_ij): xx, yy, zz, xy + yx, xz + zx, yz + zy; for i over
+  // the volume of j (si) and, for a fluid j, for j over the volume of i (sj). A wall's terms
+  // carry the no-slip factor of its mirrored velocity. SIMD lanes, as PairLaw::terms.
   struct RatesTerms {
-    double s[6][detail::Near::capacity];
+    double si[6][detail::Near::capacity], sj[6][detail::Near::capacity];
   };
   template <bool Wall>
-  [[gnu::noinline]] static void rates_loop(const RatesLaw law, const double v_i[3],
-                                           std::uint32_t m, const std::uint32_t* __restrict j,
-                                           const double* __restrict dx,
-                                           const double* __restrict dy,
-                                           const double* __restrict dz,
-                                           const double* __restrict r2,
-                                           RatesTerms& __restrict out) {
+  [[gnu::noinline]] static void rates_terms(const RatesLaw law, const double v_i[3],
+                                            double vol_i, const detail::Near& nb,
+                                            std::uint32_t m, RatesTerms& __restrict out) {
     const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
-    double(&s)[6][detail::Near::capacity] = out.s;
     for (std::uint32_t k = 0; k < m; ++k) {
-      const std::uint32_t jk = j[k];
-      double f = law.K.grad_factor(std::sqrt(r2[k]));
+      const std::uint32_t j = nb.j[k];
+      const double dx = nb.dx[k], dy = nb.dy[k], dz = nb.dz[k];
+      double f = law.K.grad_factor(std::sqrt(nb.r2[k]));
       if constexpr (Wall) {
-        const double d_fluid = dx[k] * law.nx[jk] + dy[k] * law.ny[jk] + dz[k] * law.nz[jk] -
-                               law.depth[jk];
-        f *= no_slip_factor(d_fluid, law.depth[jk]) * law.vol[jk];
+        const double d_fluid = dx * law.nx[j] + dy * law.ny[j] + dz * law.nz[j] - law.depth[j];
+        f *= no_slip_factor(d_fluid, law.depth[j]) * law.vol[j];
       }
-      const double ux = (law.vx[jk] - vxi) * f, uy = (law.vy[jk] - vyi) * f,
-                   uz = (law.vz[jk] - vzi) * f;
-      s[0][k] = ux * dx[k], s[1][k] = uy * dy[k], s[2][k] = uz * dz[k];
-      s[3][k] = ux * dy[k] + uy * dx[k], s[4][k] = ux * dz[k] + uz * dx[k];
-      s[5][k] = uy * dz[k] + uz * dy[k];
+      const double ux = (law.vx[j] - vxi) * f, uy = (law.vy[j] - vyi) * f,
+                   uz = (law.vz[j] - vzi) * f;
+      const double t[6] = {ux * dx,           uy * dy,           uz * dz,
+                           ux * dy + uy * dx, ux * dz + uz * dx, uy * dz + uz * dy};
+      for (int c = 0; c < 6; ++c) {
+        if constexpr (Wall) {
+          out.si[c][k] = t[c];
+        } else {
+          out.si[c][k] = law.vol[j] * t[c], out.sj[c][k] = vol_i * t[c];
+        }
+      }
     }
   }
 
@@ -545,19 +542,21 @@ struct StepKernel {
         double l[6] = {};
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_loop<false>(rl, v_i, m, nb.j, nb.dx, nb.dy, nb.dz, nb.r2, t);
+                                rates_terms<false>(rl, v_i, vol_i, nb, m, t);
+                                double li[6];  // in registers: the scatter cannot alias it
+                                std::copy_n(l, 6, li);
                                 for (std::uint32_t k = 0; k < m; ++k) {
-                                  const double vol_j = P.vol[nb.j[k]];
                                   double* sj = sym + 6 * std::size_t{nb.j[k]};
                                   for (int c = 0; c < 6; ++c)
-                                    l[c] += vol_j * t.s[c][k], sj[c] += vol_i * t.s[c][k];
+                                    li[c] += t.si[c][k], sj[c] += t.sj[c][k];
                                 }
+                                std::copy_n(li, 6, l);
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_loop<true>(rl, v_i, m, nb.j, nb.dx, nb.dy, nb.dz, nb.r2, t);
+                                rates_terms<true>(rl, v_i, vol_i, nb, m, t);
                                 for (std::uint32_t k = 0; k < m; ++k)
-                                  for (int c = 0; c < 6; ++c) l[c] += t.s[c][k];
+                                  for (int c = 0; c < 6; ++c) l[c] += t.si[c][k];
                               });
         double* si = sym + 6 * std::size_t{i};
         for (int k = 0; k < 6; ++k) si[k] += l[k];
@@ -593,7 +592,6 @@ struct StepKernel {
     double* ay = P.ay.data();
     double* az = P.az.data();
     double* cont = P.drho.data();  // sum of V_j v_ij . grad_i W_ij, then rho_i times it
-    const double* vol = P.vol.data();
 #pragma omp parallel
     {
 #pragma omp for schedule(static) nowait
@@ -604,28 +602,30 @@ struct StepKernel {
         const typename PairLaw::Own o = law.own(i);
         double a[3] = {0.0, 0.0, 0.0};
         double cont_i = 0.0;
-        const double vol_i = vol[i];
         // per chunk: the pair terms into buffers (SIMD lanes), then the sums in list order
         typename PairLaw::Terms t;
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                law.template terms<false>(o, nb, m, t);
+                                PairLaw::template terms<false>(law, o, nb, m, t);
+                                // in registers: the scatter cannot alias them
+                                double a0 = a[0], a1 = a[1], a2 = a[2], c_i = cont_i;
                                 for (std::uint32_t k = 0; k < m; ++k) {
                                   const std::uint32_t j = nb.j[k];
-                                  a[0] += t.ax[k], a[1] += t.ay[k], a[2] += t.az[k];
+                                  a0 += t.ax[k], a1 += t.ay[k], a2 += t.az[k];
                                   ax[j] -= t.ax[k], ay[j] -= t.ay[k], az[j] -= t.az[k];
-                                  cont_i += vol[j] * t.c[k];
-                                  cont[j] += vol_i * t.c[k];
+                                  c_i += t.ci[k], cont[j] += t.cj[k];
                                 }
+                                a[0] = a0, a[1] = a1, a[2] = a2, cont_i = c_i;
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                law.template terms<true>(o, nb, m, t);
+                                PairLaw::template terms<true>(law, o, nb, m, t);
+                                double a0 = a[0], a1 = a[1], a2 = a[2], c_i = cont_i;
                                 for (std::uint32_t k = 0; k < m; ++k) {
-                                  a[0] += t.ax[k], a[1] += t.ay[k], a[2] += t.az[k];
-                                  cont_i += vol[nb.j[k]] * t.c[k];
-                                  cont[nb.j[k]] += vol_i * t.c[k];
+                                  a0 += t.ax[k], a1 += t.ay[k], a2 += t.az[k];
+                                  c_i += t.ci[k], cont[nb.j[k]] += t.cj[k];
                                 }
+                                a[0] = a0, a[1] = a1, a[2] = a2, cont_i = c_i;
                               });
         ax[i] += a[0], ay[i] += a[1], az[i] += a[2];
         cont[i] += cont_i;
