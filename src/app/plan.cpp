@@ -16,7 +16,7 @@ std::size_t solver_bytes_per_particle(const sph::ParticleStore& P) {
     if (!v->empty()) bytes += sizeof(double);
   }
   bytes += sizeof(sph::Kind) + sizeof(std::uint16_t) + sizeof(std::uint32_t);
-  return bytes + 2 * sizeof(std::uint32_t) + sizeof(double);
+  return bytes + 2 * sizeof(std::uint32_t) + sizeof(double) + sizeof(float);
 }
 
 std::string scheme_key(const sph::SolverSettings& s) {

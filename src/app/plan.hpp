@@ -32,7 +32,8 @@ struct ThroughputModel {
 };
 
 // Bytes per particle of the solver's per-particle arrays: the particle store, the cell lists'
-// cell and sort order of each particle (2 x 4 bytes) and the sort's scratch array.
+// cell and sort order of each particle (2 x 4 bytes), the sort's scratch array and the
+// boundary repulsion flag (4 bytes).
 std::size_t solver_bytes_per_particle(const sph::ParticleStore& particles);
 // Bytes per cell of the solver's two cell grids (fluid and walls): prefix offsets and fill
 // counters, 2 x 2 x 4 bytes.

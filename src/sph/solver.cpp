@@ -243,9 +243,9 @@ std::size_t Solver::memory_bytes() const {
   const ParticleStore& P = store_;
   const Impl& im = *impl_;
   for (const std::vector<double>* v :
-       {&P.x,   &P.y,        &P.z,  &P.vx, &P.vy,   &P.vz,    &P.vhx, &P.vhy,    &P.vhz,
-        &P.rho, &P.rho_half, &P.nx, &P.ny, &P.nz,   &P.depth, &P.p,   &P.p_rho2, &P.vol,
-        &P.eta, &P.ax,       &P.ay, &P.az, &P.drho, &im.xb,   &im.yb, &im.zb,    &im.scratch, &im.acc})
+       {&P.x,        &P.y,  &P.z,    &P.vx,  &P.vy,    &P.vz,  &P.vhx,      &P.vhy, &P.vhz, &P.rho,
+        &P.rho_half, &P.nx, &P.ny,   &P.nz,  &P.depth, &P.p,   &P.p_rho2,   &P.vol, &P.eta, &P.ax,
+        &P.ay,       &P.az, &P.drho, &im.xb, &im.yb,   &im.zb, &im.scratch, &im.acc})
     add(*v);
   add(P.kind), add(P.group), add(P.id), add(im.repels);
   return bytes + fluid_grid_.bytes() + wall_grid_.bytes() + impl_->list.bytes();

@@ -49,7 +49,7 @@ using StepFn = void (*)(Solver&);
 struct Solver::Impl {
   StepFn step = nullptr;
   std::vector<double> scratch;
-  std::vector<double> acc;  // per-fluid accumulators of the pair passes
+  std::vector<double> acc;    // per-fluid accumulators of the pair passes
   std::vector<float> repels;  // 1 for a boundary particle of a repulsive group (eq. 19), else 0
   NeighbourList list;
   // positions when the lists were built (boundary particles: their fixed positions), m
@@ -110,17 +110,6 @@ inline void for_each_near(const ParticleStore& P, const NeighbourList& L, std::u
   }
 }
 
-// Calls f(j, dx, dy, dz, r2) for every listed neighbour j of particle i, entries [b, e), with
-// 0 < r2 < support^2, in list order.
-template <class F>
-inline void for_each_listed(const ParticleStore& P, const NeighbourList& L, std::uint32_t i,
-                            std::uint32_t b, std::uint32_t e, double support2, F&& f) {
-  for_each_near(P, L, i, b, e, support2, [&](const Near& near, std::uint32_t m) {
-    for (std::uint32_t k = 0; k < m; ++k)
-      f(near.j[k], near.dx[k], near.dy[k], near.dz[k], near.r2[k]);
-  });
-}
-
 // Calls f(near, m) for the particles j of the ranges within the support of the point
 // (xi, yi, zi), r2 < support^2 (a particle of the ranges at the point itself included), m <=
 // Near::capacity at a time, in range order; x_ij = (dx, dy, dz) = x_i - (x_j + shift).
@@ -167,7 +156,8 @@ inline void for_each_coloured(const NeighbourList& L, F&& visit) {
       std::size_t before = 0;
       mine_b = mine_e = te;
       for (std::uint32_t t = tb; t < te; ++t) {
-        const std::size_t share = before * static_cast<std::size_t>(nt) / std::max<std::size_t>(total, 1);
+        const std::size_t share =
+            before * static_cast<std::size_t>(nt) / std::max<std::size_t>(total, 1);
         if (share >= static_cast<std::size_t>(me) && mine_b == te) mine_b = t;
         if (share >= static_cast<std::size_t>(me) + 1) {
           mine_e = t;
@@ -487,9 +477,9 @@ struct StepKernel {
     double si[6][detail::Near::capacity], sj[6][detail::Near::capacity];
   };
   template <bool Wall>
-  [[gnu::noinline]] static void rates_terms(const RatesLaw law, const double v_i[3],
-                                            double vol_i, const detail::Near& nb,
-                                            std::uint32_t m, RatesTerms& __restrict out) {
+  [[gnu::noinline]] static void rates_terms(const RatesLaw law, const double v_i[3], double vol_i,
+                                            const detail::Near& nb, std::uint32_t m,
+                                            RatesTerms& __restrict out) {
     const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
     for (std::uint32_t k = 0; k < m; ++k) {
       const std::uint32_t j = nb.j[k];
@@ -528,8 +518,8 @@ struct StepKernel {
     // pair gives them from u = (v_j - v_i) f and x_ij to both particles, over the other's volume.
     acc.resize(6 * std::size_t{nf});
     double* sym = acc.data();
-    const RatesLaw rl{K, P.vx.data(), P.vy.data(), P.vz.data(), P.vol.data(), P.nx.data(),
-                      P.ny.data(), P.nz.data(), P.depth.data()};
+    const RatesLaw rl{K,           P.vx.data(), P.vy.data(), P.vz.data(),   P.vol.data(),
+                      P.nx.data(), P.ny.data(), P.nz.data(), P.depth.data()};
     double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
     {
