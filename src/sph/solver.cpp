@@ -223,9 +223,10 @@ void Solver::load_state(std::istream& in) {
   probe_requested_ = false;
   impl_->xb = std::move(xb), impl_->yb = std::move(yb), impl_->zb = std::move(zb);
   impl_->max_move2 = max_move2;
-  // Lists pending a rebuild at the save are rebuilt as usual; otherwise from the saved build
-  // positions, in the saved order, as the saved run had them.
-  impl_->rebuild = true;
+  // Lists pending a rebuild at the save are rebuilt as usual; otherwise they are first restored
+  // from the saved build positions, in the saved order, as the saved run had them, and rebuilt
+  // when the saved displacement says so.
+  impl_->rebuild = rebuild != 0;
   impl_->keep_listed = rebuild == 0;
 }
 

@@ -294,6 +294,7 @@ struct StepKernel {
     double t0 = omp_get_wtime();
     Solver::Impl& im = *s.impl_;
     const double skin = im.list_radius_m - K.support;
+    if (im.keep_listed) rebuild_lists(s, im.list_radius_m);  // a loaded checkpoint's own lists
     if (im.rebuild || im.max_move2 > 0.25 * skin * skin) rebuild_lists(s, im.list_radius_m);
     const CellGrid& wg = s.wall_grid_;
     const NeighbourList& list = im.list;
@@ -667,7 +668,13 @@ struct StepKernel {
       std::copy_n(im.scratch.begin(), nf, v->begin());
     }
     im.list.build(im.xb, im.yb, im.zb, nf, P.wall_begin, s.fluid_grid_, s.wall_grid_, radius_m);
-    im.rebuild = im.keep_listed = false;
+    if (im.keep_listed) {
+      // the saved run's lists restored: the displacement since they were built stays as saved,
+      // so that the next rebuild falls on the step it fell on in the saved run
+      im.keep_listed = false;
+      return;
+    }
+    im.rebuild = false;
     im.max_move2 = 0.0;
     ++im.rebuilds;
   }

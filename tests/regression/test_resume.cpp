@@ -150,9 +150,9 @@ TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
     ::freopen((scratch / "first.txt").c_str(), "w", stdout);
     ::freopen((scratch / "first-err.txt").c_str(), "w", stderr);
     const std::string duration = std::to_string(kDuration_s);
-    // A checkpoint every 0.3 s of wall time (0.005 min).
+    // A checkpoint every 0.12 s of wall time (0.002 min): the whole run takes about 0.5 s.
     ::execl(PIERFLOW_BINARY, PIERFLOW_BINARY, "run", kSite.c_str(), "--duration", duration.c_str(),
-            "--threads", "1", "--checkpoint-every", "0.005", "--out", dir.c_str(),
+            "--threads", "1", "--checkpoint-every", "0.002", "--out", dir.c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -161,7 +161,7 @@ TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
   while (!fs::exists(dir / app::kCheckpointFile) && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);

@@ -78,30 +78,36 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "entry " << k;
 }
 
+// A checkpoint at any step resumes bit for bit: every step of a window that holds several list
+// rebuilds, among them the steps whose saved displacement makes the very next step rebuild.
 TEST(Solver, ResumesBitForBitFromACheckpoint) {
   const Case c = small_dam_break();
+  constexpr int kFirst = 60, kLast = 80, kEnd = 100;
   sph::Solver straight(c.settings, c.particles);
-  for (int k = 0; k < 120; ++k) straight.step();
-
-  std::stringstream checkpoint;
-  {
-    sph::Solver first(c.settings, c.particles);
-    for (int k = 0; k < 70; ++k) first.step();
-    first.save_state(checkpoint);
+  std::stringstream checkpoints[kLast - kFirst];
+  long rebuilds_in_window = -1;
+  for (int k = 0; k < kEnd; ++k) {
+    if (k >= kFirst && k < kLast) straight.save_state(checkpoints[k - kFirst]);
+    if (k == kFirst) rebuilds_in_window = -straight.list_rebuilds();
+    if (k == kLast) rebuilds_in_window += straight.list_rebuilds();
+    straight.step();
   }
-  sph::Solver resumed(c.settings, c.particles);
-  resumed.load_state(checkpoint);
-  EXPECT_EQ(resumed.steps(), 70);
-  for (int k = 70; k < 120; ++k) resumed.step();
-  EXPECT_EQ(resumed.time(), straight.time());
+  ASSERT_GE(rebuilds_in_window, 2) << "the window must hold list rebuilds";
   const auto& a = straight.particles();
-  const auto& b = resumed.particles();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.id[i], b.id[i]);
-    ASSERT_EQ(a.x[i], b.x[i]);
-    ASSERT_EQ(a.vz[i], b.vz[i]);
-    ASSERT_EQ(a.rho[i], b.rho[i]);
+  for (int k = kFirst; k < kLast; ++k) {
+    sph::Solver resumed(c.settings, c.particles);
+    resumed.load_state(checkpoints[k - kFirst]);
+    ASSERT_EQ(resumed.steps(), k);
+    for (int step = k; step < kEnd; ++step) resumed.step();
+    ASSERT_EQ(resumed.time(), straight.time()) << "resumed at step " << k;
+    const auto& b = resumed.particles();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.id[i], b.id[i]) << "resumed at step " << k;
+      ASSERT_EQ(a.x[i], b.x[i]) << "resumed at step " << k;
+      ASSERT_EQ(a.vz[i], b.vz[i]) << "resumed at step " << k;
+      ASSERT_EQ(a.rho[i], b.rho[i]) << "resumed at step " << k;
+    }
   }
 }
 
@@ -178,8 +184,7 @@ TEST(Solver, HealthCheckStopsACollapsedTimeStep) {
     for (int k = 0; k < 2000; ++k) solver.step();
     FAIL() << "the run should have been stopped";
   } catch (const sph::InstabilityError& e) {
-    EXPECT_NE(std::string(e.what()).find("the time step collapsed"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("the time step collapsed"), std::string::npos) << e.what();
   }
 }
 
