@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pierflow/scene/lattice.hpp"
 #include "pierflow/sph/solver.hpp"
@@ -16,13 +19,14 @@ using namespace pierflow;
 namespace {
 
 // A small dam break with every optional effect on: yield stress, turbulence closure, artificial
-// viscosity and floor repulsion, one periodic axis.
+// viscosity and floor repulsion, and one periodic axis (or side walls, with the full Verlet skin:
+// the periodic axis is short enough to narrow it).
 struct Case {
   sph::SolverSettings settings;
   sph::ParticleSet particles;
 };
 
-Case small_dam_break() {
+Case small_dam_break(bool periodic_y = true) {
   Case c;
   sph::SolverSettings& s = c.settings;
   const double dx = 0.01;
@@ -37,9 +41,9 @@ Case small_dam_break() {
   s.repulsion_D_m_s2 = 50.0;
   s.repulsive_groups = 1u << 1;
   s.shepard_interval = 10;
-  s.domain.lo = {-0.03, 0.0, -0.03};
-  s.domain.hi = {0.33, 0.08, 0.2};
-  s.domain.periodic = {false, true, false};
+  s.domain.lo = {-0.03, periodic_y ? 0.0 : -0.03, -0.03};
+  s.domain.hi = {0.33, periodic_y ? 0.08 : 0.11, 0.2};
+  s.domain.periodic = {false, periodic_y, false};
   scene::add_fluid_box(c.particles, {0, 0, 0}, {0.1, 0.08, 0.15}, dx, [&](double z) {
     return scene::hydrostatic_density(s.rho0_kg_m3, s.c0_m_s, 9.81, 0.15, z);
   });
@@ -78,27 +82,53 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "entry " << k;
 }
 
-// A checkpoint at any step resumes bit for bit: every step of a window that holds several list
-// rebuilds, among them the steps whose saved displacement makes the very next step rebuild.
+// A checkpoint resumes bit for bit, rebuilding the neighbour lists on the very steps the
+// uninterrupted run rebuilt them (which decides the particle order), in particular from a
+// checkpoint taken just before a step that rebuilds (its saved displacement makes that step
+// rebuild) and from one just after.
 TEST(Solver, ResumesBitForBitFromACheckpoint) {
-  const Case c = small_dam_break();
-  constexpr int kFirst = 60, kLast = 80, kEnd = 100;
+  const Case c = small_dam_break(false);
+  constexpr int kEnd = 400;
+  // Steps the lists are rebuilt on, from step `from` to kEnd.
+  auto run_on = [&](sph::Solver& solver, int from, auto&& before_step) {
+    std::vector<int> rebuilt;
+    for (int k = from; k < kEnd; ++k) {
+      before_step(k);
+      const long rebuilds = solver.list_rebuilds();
+      solver.step();
+      if (solver.list_rebuilds() > rebuilds) rebuilt.push_back(k);
+    }
+    return rebuilt;
+  };
   sph::Solver straight(c.settings, c.particles);
-  std::stringstream checkpoints[kLast - kFirst];
-  long rebuilds_in_window = -1;
-  for (int k = 0; k < kEnd; ++k) {
-    if (k >= kFirst && k < kLast) straight.save_state(checkpoints[k - kFirst]);
-    if (k == kFirst) rebuilds_in_window = -straight.list_rebuilds();
-    if (k == kLast) rebuilds_in_window += straight.list_rebuilds();
-    straight.step();
+  const std::vector<int> rebuilt = run_on(straight, 0, [](int) {});
+  ASSERT_GE(rebuilt.size(), 4u) << "the run must rebuild its lists";
+  // a second run saves its state before three rebuilding steps and before the steps after them
+  std::vector<std::pair<int, std::string>> checkpoints;  // step, saved state
+  {
+    sph::Solver again(c.settings, c.particles);
+    std::size_t next = 1;  // the first rebuild is the initial build
+    run_on(again, 0, [&](int k) {
+      if (next < rebuilt.size() && checkpoints.size() < 6 &&
+          (k == rebuilt[next] || k == rebuilt[next] + 1)) {
+        std::stringstream state;
+        again.save_state(state);
+        checkpoints.emplace_back(k, state.str());
+        if (k == rebuilt[next] + 1) ++next;
+      }
+    });
   }
-  ASSERT_GE(rebuilds_in_window, 2) << "the window must hold list rebuilds";
+  ASSERT_EQ(checkpoints.size(), 6u);
   const auto& a = straight.particles();
-  for (int k = kFirst; k < kLast; ++k) {
+  for (const auto& [k, saved] : checkpoints) {
     sph::Solver resumed(c.settings, c.particles);
-    resumed.load_state(checkpoints[k - kFirst]);
+    std::stringstream state(saved);
+    resumed.load_state(state);
     ASSERT_EQ(resumed.steps(), k);
-    for (int step = k; step < kEnd; ++step) resumed.step();
+    const std::vector<int> resumed_rebuilt = run_on(resumed, k, [](int) {});
+    EXPECT_EQ(resumed_rebuilt,
+              std::vector<int>(std::lower_bound(rebuilt.begin(), rebuilt.end(), k), rebuilt.end()))
+        << "resumed at step " << k;
     ASSERT_EQ(resumed.time(), straight.time()) << "resumed at step " << k;
     const auto& b = resumed.particles();
     ASSERT_EQ(a.size(), b.size());
