@@ -6,10 +6,13 @@
 //
 // usage: bench_dam_break [--steps N] [--threads 1,2] [--effects SET[,SET...]]
 //                        [--kernel cubic-spline|wendland-c2] [--h-over-dx X] [--dp M] [--skin S]
+//                        [--box N]
 // SET: newtonian, artificial-viscosity (the peer's physics), repulsion, bingham, closure,
 // bingham-closure, or all. --dp changes the spacing (default 0.0125 m, the peer's): the particle
 // count scales as dp^-3, for the scaling curve. --skin sets the Verlet skin (share of the
-// support).
+// support). --box N replaces the tank by a fully periodic cube of N^3 fluid particles, no walls
+// and no gravity, set moving as a Taylor-Green vortex (1 m/s): the same composition at every
+// size, for the solver's scaling alone.
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -17,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -76,6 +80,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets = {"newtonian"};
   sph::KernelKind kernel = sph::KernelKind::cubic_spline;
   double h_over_dx = 1.3, dp = 0.0125, skin = -1.0;
+  int box = 0;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a], value = argv[a + 1];
     if (key == "--steps") {
@@ -94,6 +99,8 @@ int main(int argc, char** argv) {
       dp = std::atof(value.c_str());
     } else if (key == "--skin") {
       skin = std::atof(value.c_str());
+    } else if (key == "--box") {
+      box = std::atoi(value.c_str());
     } else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
@@ -112,20 +119,36 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (skin >= 0.0) s.neighbour_skin = skin;
-    s.domain.lo = {-4 * dp, -4 * dp, -4 * dp};
-    s.domain.hi = {1.6 + 4 * dp, 0.675 + 4 * dp, 0.6};
     sph::ParticleSet set_particles;
-    scene::add_fluid_box(set_particles, {0, 0, 0}, {0.4, 0.675, hw}, dp, [&](double z) {
-      return scene::hydrostatic_density(s.rho0_kg_m3, s.c0_m_s, g, hw, z);
-    });
-    scene::add_container(set_particles, {0, 0, 0}, {1.6, 0.675, 0.4}, dp, 3, true,
-                         {false, false, false}, 1, s.rho0_kg_m3);
+    if (box > 0) {
+      const double len = box * dp, k = 2.0 * std::numbers::pi / len;
+      s.domain.lo = {0.0, 0.0, 0.0};
+      s.domain.hi = {len, len, len};
+      s.domain.periodic = {true, true, true};
+      s.gravity_m_s2 = {0.0, 0.0, 0.0};
+      scene::add_fluid_box(set_particles, {0, 0, 0}, {len, len, len}, dp,
+                           [&](double) { return s.rho0_kg_m3; });
+      for (std::size_t i = 0; i < set_particles.size(); ++i) {
+        const double x = k * set_particles.x[i], y = k * set_particles.y[i],
+                     z = k * set_particles.z[i];
+        set_particles.vx[i] = std::sin(x) * std::cos(y) * std::cos(z);
+        set_particles.vy[i] = -std::cos(x) * std::sin(y) * std::cos(z);
+      }
+    } else {
+      s.domain.lo = {-4 * dp, -4 * dp, -4 * dp};
+      s.domain.hi = {1.6 + 4 * dp, 0.675 + 4 * dp, 0.6};
+      scene::add_fluid_box(set_particles, {0, 0, 0}, {0.4, 0.675, hw}, dp, [&](double z) {
+        return scene::hydrostatic_density(s.rho0_kg_m3, s.c0_m_s, g, hw, z);
+      });
+      scene::add_container(set_particles, {0, 0, 0}, {1.6, 0.675, 0.4}, dp, 3, true,
+                           {false, false, false}, 1, s.rho0_kg_m3);
+    }
     const std::size_t n = set_particles.size();
     std::printf(
-        "dam break: %zu particles (%zu fluid), dp = %.4f m, kernel %s, h/dx = %.2f, "
+        "%s: %zu particles (%zu fluid), dp = %.4f m, kernel %s, h/dx = %.2f, "
         "effects %s, %d steps\n",
-        n, set_particles.count(sph::Kind::fluid), dp, std::string(sph::to_string(kernel)).c_str(),
-        h_over_dx, set.c_str(), steps);
+        box > 0 ? "periodic box" : "dam break", n, set_particles.count(sph::Kind::fluid), dp,
+        std::string(sph::to_string(kernel)).c_str(), h_over_dx, set.c_str(), steps);
     for (int t : threads) {
       omp_set_num_threads(t);
       sph::Solver solver(s, set_particles);
