@@ -140,6 +140,7 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   }
   runs_.clear();
   task_off_.assign(1, 0);
+  task_work_.assign(1, 0);
   colour_off_.assign(1, 0);
   for (int kz = 0; kz < ax[2].colours; ++kz) {
     for (int ky = 0; ky < ax[1].colours; ++ky) {
@@ -160,8 +161,15 @@ void NeighbourList::build_schedule(const CellGrid& g) {
                   if (b < e) runs_.push_back({b, e});
                 }
               }
-              if (runs_.size() > before)
+              if (runs_.size() > before) {
                 task_off_.push_back(static_cast<std::uint32_t>(runs_.size()));
+                // a task's work: its particles and their list entries
+                std::uint64_t w = task_work_.back();
+                for (std::size_t r = before; r < runs_.size(); ++r)
+                  w += (runs_[r].end - runs_[r].begin) +
+                       (fluid_off_[2 * runs_[r].end] - fluid_off_[2 * runs_[r].begin]);
+                task_work_.push_back(w);
+              }
             }
           }
         }
@@ -174,7 +182,8 @@ void NeighbourList::build_schedule(const CellGrid& g) {
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (fluid_off_.capacity() + index_.capacity() + count_.capacity() +
                                   task_off_.capacity() + colour_off_.capacity()) +
-         sizeof(Run) * runs_.capacity() + image_.capacity() + wrapped_.capacity();
+         sizeof(Run) * runs_.capacity() + sizeof(std::uint64_t) * task_work_.capacity() +
+         image_.capacity() + wrapped_.capacity();
 }
 
 }  // namespace pierflow::sph

@@ -139,34 +139,17 @@ inline void for_each_in_ranges(const ParticleStore& P, double xi, double yi, dou
 // sums). Must be called by every thread of a parallel region.
 template <class F>
 inline void for_each_coloured(const NeighbourList& L, F&& visit) {
-  const int nt = omp_get_num_threads(), me = omp_get_thread_num();
-  auto weight = [&](std::uint32_t t) {
-    std::size_t w = 0;
-    for (const NeighbourList::Run& run : L.task_runs(t))
-      w += (run.end - run.begin) + (L.fluid_end(run.end - 1) - L.fluid_first(run.begin));
-    return w;
-  };
+  const auto nt = static_cast<std::uint64_t>(omp_get_num_threads());
+  const auto me = static_cast<std::uint64_t>(omp_get_thread_num());
   for (std::size_t c = 0; c < L.colours(); ++c) {
     const std::uint32_t tb = L.colour_first(c), te = L.colour_first(c + 1);
-    std::uint32_t mine_b = tb, mine_e = te;
-    if (nt > 1) {
-      std::size_t total = 0;
-      for (std::uint32_t t = tb; t < te; ++t) total += weight(t);
-      // thread k takes the tasks whose starting weight lies in [k, k + 1) total / nt
-      std::size_t before = 0;
-      mine_b = mine_e = te;
-      for (std::uint32_t t = tb; t < te; ++t) {
-        const std::size_t share =
-            before * static_cast<std::size_t>(nt) / std::max<std::size_t>(total, 1);
-        if (share >= static_cast<std::size_t>(me) && mine_b == te) mine_b = t;
-        if (share >= static_cast<std::size_t>(me) + 1) {
-          mine_e = t;
-          break;
-        }
-        before += weight(t);
-      }
-    }
-    for (std::uint32_t t = mine_b; t < mine_e; ++t) {
+    // thread k takes the tasks whose work before them lies in [k, k + 1) of the colour's / nt
+    const std::uint64_t w0 = L.work_before(tb);
+    const std::uint64_t total = std::max<std::uint64_t>(L.work_before(te) - w0, 1);
+    auto share = [&](std::uint32_t t) { return (L.work_before(t) - w0) * nt / total; };
+    std::uint32_t t = tb;
+    while (t < te && share(t) < me) ++t;
+    for (; t < te && share(t) == me; ++t) {
       for (const NeighbourList::Run& run : L.task_runs(t)) {
         for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
       }
@@ -218,6 +201,11 @@ struct StepKernel {
       return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], Fx::rates ? eta[i] : eta_b, vol[i]};
     }
 
+    // No-slip factor (laws.hpp) of fluid particle i and boundary particle j, x_ij = (dx, dy, dz).
+    double wall_factor(std::uint32_t j, double dx, double dy, double dz) const {
+      return no_slip_factor(dx * nx[j] + dy * ny[j] + dz * nz[j] - depth[j], depth[j]);
+    }
+
     // One pair's terms: the acceleration (m/s^2) of fluid particle i due to j, and
     // c = v_ij . grad_i W_ij (1/(m^3 s)), the continuity term of either particle over the other's
     // volume (eq. 15). For a fluid j the acceleration of j due to i is exactly the negative.
@@ -248,8 +236,7 @@ struct StepKernel {
         double eta_sum = 2.0 * eta_b;
         if constexpr (Fx::rates) eta_sum = o.eta + (Wall ? o.eta : eta[j]);
         kv = mf * eta_sum * r2 / (o.rho * rho[j] * (r2 + eps2));
-        if constexpr (Wall)
-          kv *= no_slip_factor(dx * nx[j] + dy * ny[j] + dz * nz[j] - depth[j], depth[j]);
+        if constexpr (Wall) kv *= wall_factor(j, dx, dy, dz);
       }
       if constexpr (Fx::repulsion && Wall) kx += repels[j] * repulsion_factor(d_r, l0, rij);
       return {kx * dx + kv * dvx, kx * dy + kv * dvy, kx * dz + kv * dvz, f * vdx};
@@ -322,13 +309,13 @@ struct StepKernel {
     s.times_.eos_s += t3 - t2;
 
     // 4. strain rate and effective viscosity (eqs. 1-6); a Newtonian run needs no such pass
+    const PairLaw law(P, st, K, im.repels.data());
     double eta_max = Fx::viscous ? st.eta_b_Pa_s : 0.0;
-    if constexpr (Fx::rates) eta_max = rates_pass(P, list, K, st, im.acc);
+    if constexpr (Fx::rates) eta_max = rates_pass(P, list, law, K, st, im.acc);
     double t4 = omp_get_wtime();
     if constexpr (Fx::rates) s.times_.rates_s += t4 - t3;  // compiled out without the pass
 
     // 5. continuity (15) and momentum (17)
-    const PairLaw law(P, st, K, im.repels.data());
     forces_pass(P, list, law, K, st);
     if (s.probe_requested_) {
       probe_pass(s, law, K);
@@ -465,11 +452,6 @@ struct StepKernel {
     }
   }
 
-  // What the strain-rate pass reads of a pair.
-  struct RatesLaw {
-    Kernel<Shape> K;
-    const double *vx, *vy, *vz, *vol, *nx, *ny, *nz, *depth;
-  };
   // The 6 symmetric velocity-gradient terms of a chunk of pairs, t = u x_ij with
   // u = (v_j - v_i) f (grad_i W_ij = f x_ij): xx, yy, zz, xy + yx, xz + zx, yz + zy; for i over
   // the volume of j (si) and, for a fluid j, for j over the volume of i (sj). A wall's terms
@@ -478,8 +460,8 @@ struct StepKernel {
     double si[6][detail::Near::capacity], sj[6][detail::Near::capacity];
   };
   template <bool Wall>
-  [[gnu::noinline]] static void rates_terms(const RatesLaw law, const double v_i[3], double vol_i,
-                                            const detail::Near& nb, std::uint32_t m,
+  [[gnu::noinline]] static void rates_terms(const PairLaw law, const double v_i[3], double vol_i,
+                                            const detail::Near& __restrict nb, std::uint32_t m,
                                             RatesTerms& __restrict out) {
     const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
     for (std::uint32_t k = 0; k < m; ++k) {
@@ -487,8 +469,7 @@ struct StepKernel {
       const double dx = nb.dx[k], dy = nb.dy[k], dz = nb.dz[k];
       double f = law.K.grad_factor(std::sqrt(nb.r2[k]));
       if constexpr (Wall) {
-        const double d_fluid = dx * law.nx[j] + dy * law.ny[j] + dz * law.nz[j] - law.depth[j];
-        f *= no_slip_factor(d_fluid, law.depth[j]) * law.vol[j];
+        f *= law.wall_factor(j, dx, dy, dz) * law.vol[j];
       }
       const double ux = (law.vx[j] - vxi) * f, uy = (law.vy[j] - vyi) * f,
                    uz = (law.vz[j] - vzi) * f;
@@ -508,8 +489,9 @@ struct StepKernel {
   // particle: regularised Bingham / Drucker–Prager (eqs. 1, 6, laws.hpp) with a yield stress,
   // plus the Smagorinsky eddy viscosity with the closure; walls enter with their no-slip
   // mirrored velocity. Returns the largest effective viscosity (Pa s).
-  static double rates_pass(ParticleStore& P, const NeighbourList& L, const Kernel<Shape>& K,
-                           const SolverSettings& st, std::vector<double>& acc) {
+  static double rates_pass(ParticleStore& P, const NeighbourList& L, const PairLaw& pair,
+                           const Kernel<Shape>& K, const SolverSettings& st,
+                           std::vector<double>& acc) {
     const BinghamDruckerPrager law{st.eta_b_Pa_s, st.friction, st.cohesion_Pa, st.papanastasiou_m_s,
                                    st.eta_max_Pa_s};
     const SmagorinskyClosure closure{st.smagorinsky_cs * st.smagorinsky_cs * st.dx_m * st.dx_m};
@@ -519,8 +501,6 @@ struct StepKernel {
     // pair gives them from u = (v_j - v_i) f and x_ij to both particles, over the other's volume.
     acc.resize(6 * std::size_t{nf});
     double* sym = acc.data();
-    const RatesLaw rl{K,           P.vx.data(), P.vy.data(), P.vz.data(),   P.vol.data(),
-                      P.nx.data(), P.ny.data(), P.nz.data(), P.depth.data()};
     double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
     {
@@ -533,7 +513,7 @@ struct StepKernel {
         double l[6] = {};
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<false>(rl, v_i, vol_i, nb, m, t);
+                                rates_terms<false>(pair, v_i, vol_i, nb, m, t);
                                 double li[6];  // in registers: the scatter cannot alias it
                                 std::copy_n(l, 6, li);
                                 for (std::uint32_t k = 0; k < m; ++k) {
@@ -545,7 +525,7 @@ struct StepKernel {
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<true>(rl, v_i, vol_i, nb, m, t);
+                                rates_terms<true>(pair, v_i, vol_i, nb, m, t);
                                 for (std::uint32_t k = 0; k < m; ++k)
                                   for (int c = 0; c < 6; ++c) l[c] += t.si[c][k];
                               });

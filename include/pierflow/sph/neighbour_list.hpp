@@ -64,6 +64,9 @@ class NeighbourList {
   std::span<const Run> task_runs(std::uint32_t t) const {
     return std::span(runs_).subspan(task_off_[t], task_off_[t + 1] - task_off_[t]);
   }
+  // The work of the tasks before task t (particles plus list entries), t = 0 .. tasks: the
+  // threads share a colour's tasks by it.
+  std::uint64_t work_before(std::uint32_t t) const { return task_work_[t]; }
 
   std::size_t entries() const { return index_.size(); }
   // Heap bytes the lists hold.
@@ -80,6 +83,7 @@ class NeighbourList {
   std::array<std::array<double, 3>, 27> shift_{};
   std::vector<Run> runs_;
   std::vector<std::uint32_t> task_off_;    // tasks + 1 offsets into runs_
+  std::vector<std::uint64_t> task_work_;   // tasks + 1 prefix sums of the tasks' work
   std::vector<std::uint32_t> colour_off_;  // colours + 1 offsets into the tasks
 };
 
