@@ -17,17 +17,17 @@ std::uint8_t image_code(const NeighbourRange& r) {
   return static_cast<std::uint8_t>((sign(r.sx) + 1) + 3 * (sign(r.sy) + 1) + 9 * (sign(r.sz) + 1));
 }
 
-// Calls pair(i, j, image, wall_neighbour) for every listed pair: fluid particle i with its fluid
-// neighbours j > i and all its boundary neighbours, particle by particle in store order within
-// each cell, neighbours in the grids' range order; parallel over cells (each particle is visited
-// by one thread only).
-template <class Pair>
-void visit_pairs(std::span<const double> x, std::span<const double> y, std::span<const double> z,
-                 std::uint32_t wall_begin, const CellGrid& fg, const CellGrid& wg, double radius2,
-                 Pair&& pair) {
+// Calls visit(i, fr, nfr, wr, nwr) for every fluid particle i, particle by particle in store
+// order within each cell, with the fluid (fr) and boundary (wr) neighbour ranges of its cell;
+// parallel over cells (each particle is visited by one thread only), each thread calling a copy
+// of visit of its own (whose state, a buffer say, is then the thread's).
+template <class Visit>
+void for_each_fluid(std::uint32_t wall_begin, const CellGrid& fg, const CellGrid& wg,
+                    const Visit& visit) {
   const std::uint32_t n_cells = fg.cell_count();
 #pragma omp parallel
   {
+    Visit own = visit;
     NeighbourRange fr[CellGrid::max_ranges], wr[CellGrid::max_ranges];
 #pragma omp for schedule(dynamic, 16)
     for (std::uint32_t c = 0; c < n_cells; ++c) {
@@ -35,23 +35,68 @@ void visit_pairs(std::span<const double> x, std::span<const double> y, std::span
       if (fb == fe) continue;
       const int nfr = fg.neighbour_ranges(c, fr);
       const int nwr = wg.neighbour_ranges(c, wr, wall_begin);
-      auto scan = [&](std::uint32_t i, const NeighbourRange* rg, int nr, bool wall_neighbour) {
-        for (int r = 0; r < nr; ++r) {
-          const double sx = x[i] - rg[r].sx, sy = y[i] - rg[r].sy, sz = z[i] - rg[r].sz;
-          const std::uint8_t code = image_code(rg[r]);
-          for (std::uint32_t j = wall_neighbour ? rg[r].begin : std::max(rg[r].begin, i + 1);
-               j < rg[r].end; ++j) {
-            const double dx = sx - x[j], dy = sy - y[j], dz = sz - z[j];
-            if (dx * dx + dy * dy + dz * dz < radius2) pair(i, j, code, wall_neighbour);
-          }
-        }
-      };
-      for (std::uint32_t i = fb; i < fe; ++i) {
-        scan(i, fr, nfr, false);
-        scan(i, wr, nwr, true);
-      }
+      for (std::uint32_t i = fb; i < fe; ++i) own(i, fr, nfr, wr, nwr);
     }
   }
+}
+
+// The first candidate of range r for fluid particle i: its fluid neighbours j > i only.
+std::uint32_t first_candidate(const NeighbourRange& r, std::uint32_t i, bool wall_neighbour) {
+  return wall_neighbour ? r.begin : std::max(r.begin, i + 1);
+}
+
+// How many of the particles [b, e) lie closer than sqrt(radius2) to (sx, sy, sz): a loop without
+// branches, in SIMD lanes. The count is summed in doubles (SSE2 has no 64-bit integer compare),
+// exactly: whole numbers far below 2^53, so the lanes' order does not matter.
+std::uint32_t count_within(const double* __restrict x, const double* __restrict y,
+                           const double* __restrict z, std::uint32_t b, std::uint32_t e, double sx,
+                           double sy, double sz, double radius2) {
+  double m = 0.0;
+#pragma omp simd reduction(+ : m)
+  for (std::uint32_t j = b; j < e; ++j) {
+    const double dx = sx - x[j], dy = sy - y[j], dz = sz - z[j];
+    m += dx * dx + dy * dy + dz * dz < radius2 ? 1.0 : 0.0;
+  }
+  return static_cast<std::uint32_t>(m);
+}
+
+// How many candidates of the ranges lie closer than sqrt(radius2) to particle i.
+std::uint32_t count_near(const double* x, const double* y, const double* z, std::uint32_t i,
+                         const NeighbourRange* rg, int nr, bool wall_neighbour, double radius2) {
+  std::uint32_t m = 0;
+  for (int r = 0; r < nr; ++r) {
+    m += count_within(x, y, z, first_candidate(rg[r], i, wall_neighbour), rg[r].end,
+                      x[i] - rg[r].sx, y[i] - rg[r].sy, z[i] - rg[r].sz, radius2);
+  }
+  return m;
+}
+
+// Writes the candidates of the ranges closer than sqrt(radius2) to particle i, in range order,
+// to index (and their image codes to image, when not null); returns how many. Every candidate
+// is written and the cursor advances only past the near ones (no branch per candidate), so
+// index and image need room for all candidates.
+std::uint32_t fill_near(const double* x, const double* y, const double* z, std::uint32_t i,
+                        const NeighbourRange* rg, int nr, bool wall_neighbour, double radius2,
+                        std::uint32_t* index, std::uint8_t* image) {
+  std::uint32_t m = 0;
+  for (int r = 0; r < nr; ++r) {
+    const double sx = x[i] - rg[r].sx, sy = y[i] - rg[r].sy, sz = z[i] - rg[r].sz;
+    const std::uint32_t first = m;
+    for (std::uint32_t j = first_candidate(rg[r], i, wall_neighbour); j < rg[r].end; ++j) {
+      const double dx = sx - x[j], dy = sy - y[j], dz = sz - z[j];
+      index[m] = j;
+      m += static_cast<std::uint32_t>(dx * dx + dy * dy + dz * dz < radius2);
+    }
+    if (image) std::fill(image + first, image + m, image_code(rg[r]));
+  }
+  return m;
+}
+
+// Candidates in the ranges: an upper bound of any particle's neighbours among them.
+std::uint32_t candidates(const NeighbourRange* rg, int nr) {
+  std::uint32_t c = 0;
+  for (int r = 0; r < nr; ++r) c += rg[r].end - rg[r].begin;
+  return c;
 }
 
 // The blocks of one grid axis: first cells (then the cell count) and colours. Blocks are 2 cells
@@ -94,35 +139,52 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
   const double radius2 = radius_m * radius_m;
 
   // 1. count: fluid particle i at 2 i (fluid neighbours) and 2 i + 1 (boundary neighbours)
-  count_.assign(2 * nf, 0);
-  visit_pairs(x, y, z, wb, fluid_grid, wall_grid, radius2,
-              [&](std::uint32_t i, std::uint32_t, std::uint8_t, bool w) { ++count_[2 * i + w]; });
+  const double* px = x.data();
+  const double* py = y.data();
+  const double* pz = z.data();
+  count_.resize(2 * nf);
+  for_each_fluid(
+      wb, fluid_grid, wall_grid,
+      [&](std::uint32_t i, const NeighbourRange* fr, int nfr, const NeighbourRange* wr, int nwr) {
+        count_[2 * i] = count_near(px, py, pz, i, fr, nfr, false, radius2);
+        count_[2 * i + 1] = count_near(px, py, pz, i, wr, nwr, true, radius2);
+      });
 
-  // 2. offsets; count_ becomes each list's next free entry
+  // 2. offsets
   fluid_off_.resize(2 * nf + 1);
   std::uint64_t total = 0;
   for (std::size_t k = 0; k < 2 * nf; ++k) {
     fluid_off_[k] = static_cast<std::uint32_t>(total);
-    const std::uint32_t c = count_[k];
-    count_[k] = static_cast<std::uint32_t>(total);
-    total += c;
+    total += count_[k];
   }
   if (total >= 0xFFFFFFFFull) throw std::length_error("too many neighbour pairs for the lists");
   fluid_off_[2 * nf] = static_cast<std::uint32_t>(total);
 
-  // 3. fill, in the same visiting order
+  // 3. fill, in the same order: each particle's candidates go through a buffer with room for
+  // all of them, then its near ones to its lists
   index_.resize(total);
   image_.resize(periodic ? total : 0);
   wrapped_.assign(periodic ? nf : 0, 0);
-  visit_pairs(x, y, z, wb, fluid_grid, wall_grid, radius2,
-              [&](std::uint32_t i, std::uint32_t j, std::uint8_t code, bool w) {
-                const std::uint32_t e = count_[2 * i + w]++;
-                index_[e] = j;
-                if (periodic) {
-                  image_[e] = code;
-                  if (code != kNoImage) wrapped_[i] = 1;
-                }
-              });
+  std::vector<std::uint32_t> index;  // copied: one per thread
+  std::vector<std::uint8_t> image;
+  for_each_fluid(
+      wb, fluid_grid, wall_grid,
+      [&, index, image](std::uint32_t i, const NeighbourRange* fr, int nfr,
+                        const NeighbourRange* wr, int nwr) mutable {
+        const std::uint32_t room = std::max(candidates(fr, nfr), candidates(wr, nwr));
+        if (index.size() < room) index.resize(room), image.resize(periodic ? room : 0);
+        std::uint8_t* im = periodic ? image.data() : nullptr;
+        const std::pair<const NeighbourRange*, int> lists[2] = {{fr, nfr}, {wr, nwr}};
+        for (int w = 0; w < 2; ++w) {
+          const std::uint32_t m = fill_near(px, py, pz, i, lists[w].first, lists[w].second, w == 1,
+                                            radius2, index.data(), im);
+          const std::uint32_t e = fluid_off_[2 * i + w];
+          std::copy_n(index.data(), m, index_.data() + e);
+          if (!periodic) continue;
+          std::copy_n(im, m, image_.data() + e);
+          wrapped_[i] |= std::any_of(im, im + m, [](std::uint8_t c) { return c != kNoImage; });
+        }
+      });
   build_schedule(fluid_grid);
 }
 
