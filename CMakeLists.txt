@@ -10,6 +10,29 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PIERFLOW_NATIVE "Tune for the building machine (-march=native); off for a portable binary" OFF)
+# AVX2 gives the pair loops four double lanes instead of SSE2's two. Without fused multiply-adds
+# (-mavx2 does not enable FMA) every operation rounds as in the SSE2 build, so the results are the
+# SSE2 build's to the bit (docs/performance.md). AUTO: on when the building machine has AVX2.
+set(PIERFLOW_AVX2 AUTO CACHE STRING "Build for AVX2 without fused multiply-adds: ON, OFF or AUTO")
+set_property(CACHE PIERFLOW_AVX2 PROPERTY STRINGS AUTO ON OFF)
+if(PIERFLOW_AVX2 STREQUAL "AUTO")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }"
+                        PIERFLOW_HOST_HAS_AVX2)
+  if(PIERFLOW_HOST_HAS_AVX2)
+    set(PIERFLOW_USE_AVX2 ON)
+  else()
+    set(PIERFLOW_USE_AVX2 OFF)
+  endif()
+elseif(PIERFLOW_AVX2)
+  set(PIERFLOW_USE_AVX2 ON)
+else()
+  set(PIERFLOW_USE_AVX2 OFF)
+endif()
+if(PIERFLOW_NATIVE)
+  set(PIERFLOW_USE_AVX2 OFF)  # -march=native decides the instruction set
+endif()
+message(STATUS "pierflow: -march=native ${PIERFLOW_NATIVE}, AVX2 ${PIERFLOW_USE_AVX2}")
 option(PIERFLOW_TESTS "Build the test suite" ON)
 option(PIERFLOW_BENCH "Build the benchmarks" ON)
 option(PIERFLOW_SANITIZE "Instrument everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -22,7 +45,7 @@ find_package(fmt REQUIRED)
 
 add_library(pierflow_options INTERFACE)
 target_compile_options(pierflow_options INTERFACE -Wall -Wextra -Wpedantic
-  $<$<BOOL:${PIERFLOW_NATIVE}>:-march=native>)
+  $<$<BOOL:${PIERFLOW_NATIVE}>:-march=native> $<$<BOOL:${PIERFLOW_USE_AVX2}>:-mavx2>)
 target_include_directories(pierflow_options INTERFACE ${PROJECT_SOURCE_DIR}/include)
 # Sanitizers (docs/stability.md): any report is an error that ends the process.
 if(PIERFLOW_SANITIZE OR PIERFLOW_FUZZ)

@@ -14,7 +14,7 @@ target_link_libraries(pierflow_run
   PRIVATE fmt::fmt)
 # Part of the machine key of the throughput calibration (calibration.hpp).
 target_compile_definitions(pierflow_run PRIVATE
-  PIERFLOW_BUILD_DESCRIPTION="${PROJECT_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}, native=${PIERFLOW_NATIVE}")
+  PIERFLOW_BUILD_DESCRIPTION="${PROJECT_VERSION}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}, native=${PIERFLOW_NATIVE}, avx2=${PIERFLOW_USE_AVX2}")
 
 # Resolution studies (docs/accuracy.md); the plan model and its calibration are part of the run.
 add_library(pierflow_study STATIC richardson.cpp study.cpp study_figures.cpp

@@ -86,6 +86,13 @@ int run_command(const app::RunRequest& request, const std::string& resume_dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef __AVX2__
+  if (!__builtin_cpu_supports("avx2")) {
+    std::cerr << "pierflow: this build uses AVX2 instructions, which this processor does not have;"
+                 " configure it with -DPIERFLOW_AVX2=OFF\n";
+    return 2;
+  }
+#endif
   CLI::App cli{"pierflow: debris-flow impact on bridge piers by 3-D weakly-compressible SPH"};
   cli.require_subcommand(1);
   CLI::App* run = cli.add_subcommand("run", "simulate one site and write its run directory");
