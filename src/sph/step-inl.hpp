@@ -378,9 +378,10 @@ struct StepKernel {
     }
   }
 
-  // Shepard filter (eq. 18) of the fluid (over its half lists) and of every boundary particle
-  // (over the cells: the filter smooths walls among themselves too, which keeps the inner layers,
-  // out of the fluid's reach, in step with the outer ones that carry the wall pressure).
+  // Shepard filter (eq. 18) of the fluid (over its half lists) and of the boundary particles
+  // with fluid within a cell of theirs (over the cells: the filter smooths walls among themselves
+  // too, which keeps the inner layers, out of the fluid's reach, in step with the outer ones that
+  // carry the wall pressure).
   static void shepard_pass(ParticleStore& P, const NeighbourList& L, const CellGrid& fg,
                            const CellGrid& wg, const Kernel<Shape>& K, double rho0,
                            std::vector<double>& filtered, std::vector<double>& acc) {
@@ -433,6 +434,12 @@ struct StepKernel {
         const std::uint32_t wb = wg.cell_begin(c) + wall_offset, we = wg.cell_end(c) + wall_offset;
         if (wb == we) continue;
         const int nfr = fg.neighbour_ranges(c, fr);
+        if (nfr == 0) {
+          // no fluid within a cell: nothing these walls could pass on to the fluid before the
+          // next filter, and their densities stay as they are (docs/theory.md)
+          std::copy(P.rho.begin() + wb, P.rho.begin() + we, filtered.begin() + wb);
+          continue;
+        }
         const int nwr = wg.neighbour_ranges(c, wr, wall_offset);
         for (std::uint32_t i = wb; i < we; ++i) {
           wnum = wden = 0.0;  // itself comes with the wall ranges
