@@ -5,3 +5,7 @@ target_link_libraries(pierflow_sph PUBLIC pierflow_options OpenMP::OpenMP_CXX PR
 # both sides of a select computed (no floating-point trap is ever enabled). Neither option
 # changes a computed value.
 target_compile_options(pierflow_sph PRIVATE -fno-math-errno -fno-trapping-math)
+# The list build counts each particle's neighbours in SIMD lanes and then writes them in scalar
+# code: both must find the same distances, so no multiply-add may be fused in one and not the
+# other (a -march=native build fuses them otherwise).
+set_source_files_properties(neighbour_list.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

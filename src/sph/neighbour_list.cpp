@@ -1,6 +1,7 @@
 #include "pierflow/sph/neighbour_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace pierflow::sph {
@@ -167,6 +168,7 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
   wrapped_.assign(periodic ? nf : 0, 0);
   std::vector<std::uint32_t> index;  // copied: one per thread
   std::vector<std::uint8_t> image;
+  std::atomic<bool> disagree{false};
   for_each_fluid(
       wb, fluid_grid, wall_grid,
       [&, index, image](std::uint32_t i, const NeighbourRange* fr, int nfr,
@@ -178,13 +180,16 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
         for (int w = 0; w < 2; ++w) {
           const std::uint32_t m = fill_near(px, py, pz, i, lists[w].first, lists[w].second, w == 1,
                                             radius2, index.data(), im);
-          const std::uint32_t e = fluid_off_[2 * i + w];
-          std::copy_n(index.data(), m, index_.data() + e);
+          const std::uint32_t e = fluid_off_[2 * i + w], listed = fluid_off_[2 * i + w + 1] - e;
+          if (m != listed) disagree.store(true, std::memory_order_relaxed);
+          const std::uint32_t kept = std::min(m, listed);  // never past the particle's slots
+          std::copy_n(index.data(), kept, index_.data() + e);
           if (!periodic) continue;
-          std::copy_n(im, m, image_.data() + e);
-          wrapped_[i] |= std::any_of(im, im + m, [](std::uint8_t c) { return c != kNoImage; });
+          std::copy_n(im, kept, image_.data() + e);
+          wrapped_[i] |= std::any_of(im, im + kept, [](std::uint8_t c) { return c != kNoImage; });
         }
       });
+  if (disagree) throw std::logic_error("the neighbour lists' count and fill passes disagree");
   build_schedule(fluid_grid);
 }
 
