@@ -435,8 +435,8 @@ struct StepKernel {
         if (wb == we) continue;
         const int nfr = fg.neighbour_ranges(c, fr);
         if (nfr == 0) {
-          // no fluid within a cell: nothing these walls could pass on to the fluid before the
-          // next filter, and their densities stay as they are (docs/theory.md)
+          // no fluid within a cell, where a wall's density acts on nothing: it stays as it is
+          // until fluid comes near (docs/theory.md)
           std::copy(P.rho.begin() + wb, P.rho.begin() + we, filtered.begin() + wb);
           continue;
         }
@@ -460,14 +460,16 @@ struct StepKernel {
   }
 
   // The 6 symmetric velocity-gradient terms of a chunk of pairs, t = u x_ij with
-  // u = (v_j - v_i) f (grad_i W_ij = f x_ij): xx, yy, zz, xy + yx, xz + zx, yz + zy; for i over
-  // the volume of j (si) and, for a fluid j, for j over the volume of i (sj). A wall's terms
-  // carry the no-slip factor of its mirrored velocity. SIMD lanes, as PairLaw::terms.
+  // u = (v_j - v_i) f (grad_i W_ij = f x_ij): xx, yy, zz, xy + yx, xz + zx, yz + zy, which the
+  // scatter multiplies by the volume of j for i and, for a fluid j, by that of i for j. A wall's
+  // terms carry its volume and the no-slip factor of its mirrored velocity. SIMD lanes, as
+  // PairLaw::terms.
   struct RatesTerms {
-    double si[6][detail::Near::capacity], sj[6][detail::Near::capacity];
+    double t[6][detail::Near::capacity];
+    double vol_j[detail::Near::capacity];  // V_j of a fluid j (a wall's is in its t)
   };
   template <bool Wall>
-  [[gnu::noinline]] static void rates_terms(const PairLaw law, const double v_i[3], double vol_i,
+  [[gnu::noinline]] static void rates_terms(const PairLaw law, const double v_i[3],
                                             const detail::Near& __restrict nb, std::uint32_t m,
                                             RatesTerms& __restrict out) {
     const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
@@ -477,18 +479,14 @@ struct StepKernel {
       double f = law.K.grad_factor(std::sqrt(nb.r2[k]));
       if constexpr (Wall) {
         f *= law.wall_factor(j, dx, dy, dz) * law.vol[j];
+      } else {
+        out.vol_j[k] = law.vol[j];
       }
       const double ux = (law.vx[j] - vxi) * f, uy = (law.vy[j] - vyi) * f,
                    uz = (law.vz[j] - vzi) * f;
-      const double t[6] = {ux * dx,           uy * dy,           uz * dz,
-                           ux * dy + uy * dx, ux * dz + uz * dx, uy * dz + uz * dy};
-      for (int c = 0; c < 6; ++c) {
-        if constexpr (Wall) {
-          out.si[c][k] = t[c];
-        } else {
-          out.si[c][k] = law.vol[j] * t[c], out.sj[c][k] = vol_i * t[c];
-        }
-      }
+      out.t[0][k] = ux * dx, out.t[1][k] = uy * dy, out.t[2][k] = uz * dz;
+      out.t[3][k] = ux * dy + uy * dx, out.t[4][k] = ux * dz + uz * dx;
+      out.t[5][k] = uy * dz + uz * dy;
     }
   }
 
@@ -520,21 +518,22 @@ struct StepKernel {
         double l[6] = {};
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<false>(pair, v_i, vol_i, nb, m, t);
+                                rates_terms<false>(pair, v_i, nb, m, t);
                                 double li[6];  // in registers: the scatter cannot alias it
                                 std::copy_n(l, 6, li);
                                 for (std::uint32_t k = 0; k < m; ++k) {
                                   double* sj = sym + 6 * std::size_t{nb.j[k]};
+                                  const double vol_j = t.vol_j[k];
                                   for (int c = 0; c < 6; ++c)
-                                    li[c] += t.si[c][k], sj[c] += t.sj[c][k];
+                                    li[c] += vol_j * t.t[c][k], sj[c] += vol_i * t.t[c][k];
                                 }
                                 std::copy_n(li, 6, l);
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<true>(pair, v_i, vol_i, nb, m, t);
+                                rates_terms<true>(pair, v_i, nb, m, t);
                                 for (std::uint32_t k = 0; k < m; ++k)
-                                  for (int c = 0; c < 6; ++c) l[c] += t.si[c][k];
+                                  for (int c = 0; c < 6; ++c) l[c] += t.t[c][k];
                               });
         double* si = sym + 6 * std::size_t{i};
         for (int k = 0; k < 6; ++k) si[k] += l[k];
