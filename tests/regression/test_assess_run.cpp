@@ -33,7 +33,10 @@ int run_in(const fs::path& dir, const std::string& command_line) {
 }
 
 int program(const fs::path& dir, const std::string& arguments) {
-  return run_in(dir, "'" + std::string(PIERFLOW_BINARY) + "' " + arguments);
+  std::string command = "'";
+  command += PIERFLOW_BINARY;
+  command += "' ";
+  return run_in(dir, command + arguments);
 }
 
 // One run of the tiny tank per test process, made when first needed.
