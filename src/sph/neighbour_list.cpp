@@ -205,6 +205,9 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   for (int a = 0; a < 3; ++a) {
     ax[a] = a == uncut ? AxisBlocks{{0, n[a]}, {0}, 1} : axis_blocks(n[a], dom.periodic[a]);
   }
+  blocks_ = static_cast<std::uint32_t>((ax[0].first.size() - 1) * (ax[1].first.size() - 1) *
+                                       (ax[2].first.size() - 1));
+  task_block_.clear();
   runs_.clear();
   task_off_.assign(1, 0);
   task_work_.assign(1, 0);
@@ -236,6 +239,8 @@ void NeighbourList::build_schedule(const CellGrid& g) {
                   w += (runs_[r].end - runs_[r].begin) +
                        (fluid_off_[2 * runs_[r].end] - fluid_off_[2 * runs_[r].begin]);
                 task_work_.push_back(w);
+                task_block_.push_back(static_cast<std::uint32_t>(
+                    bx + (ax[0].first.size() - 1) * (by + (ax[1].first.size() - 1) * bz)));
               }
             }
           }
@@ -246,11 +251,51 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   }
 }
 
+void TaskBalance::plan(const NeighbourList& list) {
+  const std::uint32_t tasks = list.tasks();
+  if (block_s_.size() != list.blocks()) block_s_.assign(list.blocks(), -1.0);
+  took_.assign(tasks, -1.0);
+  before_.resize(tasks + 1);
+  before_[0] = 0.0;
+  for (std::uint32_t t = 0; t < tasks; ++t) {
+    const double known = block_s_[list.task_block(t)];
+    const double work = static_cast<double>(list.work_before(t + 1) - list.work_before(t));
+    // never zero, so that every task falls in some thread's share
+    before_[t + 1] = before_[t] + std::max(known >= 0.0 ? known : work * s_per_work_, 1e-12);
+  }
+}
+
+std::pair<std::uint32_t, std::uint32_t> TaskBalance::share(const NeighbourList& list, std::size_t c,
+                                                           unsigned me, unsigned nt) const {
+  const std::uint32_t tb = list.colour_first(c), te = list.colour_first(c + 1);
+  const double b0 = before_[tb], total = before_[te] - b0;
+  // thread k takes the tasks whose estimate before them lies in [k, k + 1) of the colour's / nt
+  auto owner = [&](std::uint32_t t) {
+    return std::min(static_cast<unsigned>((before_[t] - b0) / total * nt), nt - 1);
+  };
+  std::uint32_t first = tb;
+  while (first < te && owner(first) < me) ++first;
+  std::uint32_t end = first;
+  while (end < te && owner(end) == me) ++end;
+  return {first, end};
+}
+
+void TaskBalance::record(const NeighbourList& list) {
+  double seconds = 0.0, work = 0.0;
+  for (std::uint32_t t = 0; t < list.tasks(); ++t) {
+    if (took_[t] < 0.0) continue;
+    block_s_[list.task_block(t)] = took_[t];
+    seconds += took_[t];
+    work += static_cast<double>(list.work_before(t + 1) - list.work_before(t));
+  }
+  if (seconds > 0.0 && work > 0.0) s_per_work_ = seconds / work;
+}
+
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (fluid_off_.capacity() + index_.capacity() + count_.capacity() +
                                   task_off_.capacity() + colour_off_.capacity()) +
          sizeof(Run) * runs_.capacity() + sizeof(std::uint64_t) * task_work_.capacity() +
-         image_.capacity() + wrapped_.capacity();
+         sizeof(std::uint32_t) * task_block_.capacity() + image_.capacity() + wrapped_.capacity();
 }
 
 }  // namespace pierflow::sph

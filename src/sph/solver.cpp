@@ -40,6 +40,10 @@ void check_settings(const SolverSettings& s, const ParticleSet& initial) {
   require(initial.size() < 0xFFFFFFFFu, "too many particles");
   for (std::size_t i = 0; i < initial.size(); ++i) {
     if (!(initial.rho[i] > 0.0)) throw std::invalid_argument("initial densities must be positive");
+    // the wall laws (no-slip mirror, dynamic boundary) take every boundary particle at rest
+    if (initial.kind[i] == Kind::boundary &&
+        (initial.vx[i] != 0.0 || initial.vy[i] != 0.0 || initial.vz[i] != 0.0))
+      throw std::invalid_argument("boundary particles must be at rest");
   }
 }
 

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <span>
 #include <utility>
 
@@ -52,6 +53,7 @@ struct Solver::Impl {
   std::vector<double> acc;    // per-fluid accumulators of the pair passes
   std::vector<float> repels;  // 1 for a boundary particle of a repulsive group (eq. 19), else 0
   NeighbourList list;
+  TaskBalance shepard_balance, rates_balance, forces_balance;  // per pass: its costs differ
   // positions when the lists were built (boundary particles: their fixed positions), m
   std::vector<double> xb, yb, zb;
   double list_radius_m = 0.0;  // pairs listed: closer than support + skin, m
@@ -132,31 +134,35 @@ inline void for_each_in_ranges(const ParticleStore& P, double xi, double yi, dou
 }
 
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
-// of one colour shared among the threads, the colours one after the other. Each thread takes a
-// contiguous share of a colour's tasks, balanced by the list entries and particles they hold, so
-// that a thread keeps to the same part of the domain from colour to colour (its particles stay
-// in its own cache; tasks of one colour write disjoint particles, so any share gives the same
-// sums). Must be called by every thread of a parallel region.
+// of one colour shared among the threads by the pass's balance (neighbour_list.hpp), the colours
+// one after the other; the balance learns what each task took. Must be called by every thread of
+// a parallel region.
 template <class F>
-inline void for_each_coloured(const NeighbourList& L, F&& visit) {
-  const auto nt = static_cast<std::uint64_t>(omp_get_num_threads());
-  const auto me = static_cast<std::uint64_t>(omp_get_thread_num());
+inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& visit) {
+#pragma omp single
+  balance.plan(L);
+  const auto nt = static_cast<unsigned>(omp_get_num_threads());
+  const auto me = static_cast<unsigned>(omp_get_thread_num());
   for (std::size_t c = 0; c < L.colours(); ++c) {
-    const std::uint32_t tb = L.colour_first(c), te = L.colour_first(c + 1);
-    // thread k takes the tasks whose work before them lies in [k, k + 1) of the colour's / nt
-    const std::uint64_t w0 = L.work_before(tb);
-    const std::uint64_t total = std::max<std::uint64_t>(L.work_before(te) - w0, 1);
-    auto share = [&](std::uint32_t t) { return (L.work_before(t) - w0) * nt / total; };
-    std::uint32_t t = tb;
-    while (t < te && share(t) < me) ++t;
-    for (; t < te && share(t) == me; ++t) {
+    const auto [first, end] = balance.share(L, c, me, nt);
+    for (std::uint32_t t = first; t < end; ++t) {
+      const double t0 = omp_get_wtime();
       for (const NeighbourList::Run& run : L.task_runs(t)) {
         for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
       }
+      balance.took(t, omp_get_wtime() - t0);
     }
 #pragma omp barrier
   }
+#pragma omp single
+  balance.record(L);
 }
+
+// Vectors of 4 and 2 doubles (GCC and Clang vector extensions): each operation acts lane by lane,
+// rounded exactly as its scalar form, so that a sum kept in lanes is bitwise the sum kept in
+// scalars. Lowered to SSE2 pairs or AVX registers as the build allows.
+using V4 = double __attribute__((vector_size(4 * sizeof(double))));
+using V2 = double __attribute__((vector_size(2 * sizeof(double))));
 
 inline bool finite_all(double a, double b, double c) {
   return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
@@ -220,7 +226,9 @@ struct StepKernel {
     Term term(const Own& o, std::uint32_t j, double dx, double dy, double dz, double r2) const {
       const double rij = std::sqrt(r2);
       const double f = K.grad_factor(rij);  // grad_i W_ij = f x_ij
-      const double dvx = o.vx - vx[j], dvy = o.vy - vy[j], dvz = o.vz - vz[j];
+      // a boundary particle is at rest (checked when the solver is built): its velocity is not read
+      const double dvx = Wall ? o.vx : o.vx - vx[j], dvy = Wall ? o.vy : o.vy - vy[j],
+                   dvz = Wall ? o.vz : o.vz - vz[j];
       const double vdx = dvx * dx + dvy * dy + dvz * dz;
       // isotropic part of sigma_i / rho_i^2 + sigma_j / rho_j^2 (eq. 17)
       double iso = -(o.p_rho2 + p_rho2[j]);
@@ -290,7 +298,7 @@ struct StepKernel {
 
     // 2. Shepard density re-initialisation (eq. 18), fluid and boundary particles
     if (st.shepard_interval > 0 && s.steps_ > 0 && s.steps_ % st.shepard_interval == 0) {
-      shepard_pass(P, list, s.fluid_grid_, wg, K, rho0, im.scratch, im.acc);
+      shepard_pass(P, list, im.shepard_balance, s.fluid_grid_, wg, K, rho0, im.scratch, im.acc);
     }
     double t2 = omp_get_wtime();
     s.times_.shepard_s += t2 - t1;
@@ -311,12 +319,12 @@ struct StepKernel {
     // 4. strain rate and effective viscosity (eqs. 1-6); a Newtonian run needs no such pass
     const PairLaw law(P, st, K, im.repels.data());
     double eta_max = Fx::viscous ? st.eta_b_Pa_s : 0.0;
-    if constexpr (Fx::rates) eta_max = rates_pass(P, list, law, K, st, im.acc);
+    if constexpr (Fx::rates) eta_max = rates_pass(P, list, im.rates_balance, law, K, st, im.acc);
     double t4 = omp_get_wtime();
     if constexpr (Fx::rates) s.times_.rates_s += t4 - t3;  // compiled out without the pass
 
     // 5. continuity (15) and momentum (17)
-    forces_pass(P, list, law, K, st);
+    forces_pass(P, list, im.forces_balance, law, K, st);
     if (s.probe_requested_) {
       probe_pass(s, law, K);
       s.probe_requested_ = false;
@@ -382,9 +390,9 @@ struct StepKernel {
   // with fluid within a cell of theirs (over the cells: the filter smooths walls among themselves
   // too, which keeps the inner layers, out of the fluid's reach, in step with the outer ones that
   // carry the wall pressure).
-  static void shepard_pass(ParticleStore& P, const NeighbourList& L, const CellGrid& fg,
-                           const CellGrid& wg, const Kernel<Shape>& K, double rho0,
-                           std::vector<double>& filtered, std::vector<double>& acc) {
+  static void shepard_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
+                           const CellGrid& fg, const CellGrid& wg, const Kernel<Shape>& K,
+                           double rho0, std::vector<double>& filtered, std::vector<double>& acc) {
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
     const std::uint32_t wall_offset = static_cast<std::uint32_t>(P.wall_begin);
     const std::uint32_t n_cells = wg.cell_count();
@@ -400,7 +408,7 @@ struct StepKernel {
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < nf; ++i) num[i] = w0, den[i] = w0 / P.rho[i];
       double w[detail::Near::capacity], w_rho[detail::Near::capacity];  // W_ij, W_ij / rho_j
-      detail::for_each_coloured(L, [&](std::uint32_t i) {
+      detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
         const double inv_rho_i = 1.0 / P.rho[i];
         double num_i = 0.0, den_i = 0.0;
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
@@ -482,8 +490,10 @@ struct StepKernel {
       } else {
         out.vol_j[k] = law.vol[j];
       }
-      const double ux = (law.vx[j] - vxi) * f, uy = (law.vy[j] - vyi) * f,
-                   uz = (law.vz[j] - vzi) * f;
+      // a boundary particle at rest: 0 - v_i, exactly as with its stored velocity 0
+      const double vxj = Wall ? 0.0 : law.vx[j], vyj = Wall ? 0.0 : law.vy[j],
+                   vzj = Wall ? 0.0 : law.vz[j];
+      const double ux = (vxj - vxi) * f, uy = (vyj - vyi) * f, uz = (vzj - vzi) * f;
       out.t[0][k] = ux * dx, out.t[1][k] = uy * dy, out.t[2][k] = uz * dz;
       out.t[3][k] = ux * dy + uy * dx, out.t[4][k] = ux * dz + uz * dx;
       out.t[5][k] = uy * dz + uz * dy;
@@ -494,8 +504,8 @@ struct StepKernel {
   // particle: regularised Bingham / Drucker–Prager (eqs. 1, 6, laws.hpp) with a yield stress,
   // plus the Smagorinsky eddy viscosity with the closure; walls enter with their no-slip
   // mirrored velocity. Returns the largest effective viscosity (Pa s).
-  static double rates_pass(ParticleStore& P, const NeighbourList& L, const PairLaw& pair,
-                           const Kernel<Shape>& K, const SolverSettings& st,
+  static double rates_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
+                           const PairLaw& pair, const Kernel<Shape>& K, const SolverSettings& st,
                            std::vector<double>& acc) {
     const BinghamDruckerPrager law{st.eta_b_Pa_s, st.friction, st.cohesion_Pa, st.papanastasiou_m_s,
                                    st.eta_max_Pa_s};
@@ -512,31 +522,42 @@ struct StepKernel {
 #pragma omp for schedule(static)
       for (std::size_t k = 0; k < 6 * std::size_t{nf}; ++k) sym[k] = 0.0;
       RatesTerms t;
-      detail::for_each_coloured(L, [&](std::uint32_t i) {
+      detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
         const double v_i[3] = {P.vx[i], P.vy[i], P.vz[i]};
         const double vol_i = P.vol[i];
-        double l[6] = {};
-        detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
-                              [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<false>(pair, v_i, nb, m, t);
-                                double li[6];  // in registers: the scatter cannot alias it
-                                std::copy_n(l, 6, li);
-                                for (std::uint32_t k = 0; k < m; ++k) {
-                                  double* sj = sym + 6 * std::size_t{nb.j[k]};
-                                  const double vol_j = t.vol_j[k];
-                                  for (int c = 0; c < 6; ++c)
-                                    li[c] += vol_j * t.t[c][k], sj[c] += vol_i * t.t[c][k];
-                                }
-                                std::copy_n(li, 6, l);
-                              });
+        // the 6 sums of i as lanes xx, yy, zz, xy and xz, yz (see detail::V4)
+        detail::V4 l4 = {};
+        detail::V2 l2 = {};
+        detail::for_each_near(
+            P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+            [&](const detail::Near& nb, std::uint32_t m) {
+              rates_terms<false>(pair, v_i, nb, m, t);
+              detail::V4 li4 = l4;  // in registers: the scatter cannot alias it
+              detail::V2 li2 = l2;
+              for (std::uint32_t k = 0; k < m; ++k) {
+                const detail::V4 t4 = {t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
+                const detail::V2 t2 = {t.t[4][k], t.t[5][k]};
+                li4 += t.vol_j[k] * t4, li2 += t.vol_j[k] * t2;
+                double* sj = sym + 6 * std::size_t{nb.j[k]};
+                detail::V4 s4;
+                detail::V2 s2;
+                std::memcpy(&s4, sj, sizeof s4), std::memcpy(&s2, sj + 4, sizeof s2);
+                s4 += vol_i * t4, s2 += vol_i * t2;
+                std::memcpy(sj, &s4, sizeof s4), std::memcpy(sj + 4, &s2, sizeof s2);
+              }
+              l4 = li4, l2 = li2;
+            });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
                                 rates_terms<true>(pair, v_i, nb, m, t);
-                                for (std::uint32_t k = 0; k < m; ++k)
-                                  for (int c = 0; c < 6; ++c) l[c] += t.t[c][k];
+                                for (std::uint32_t k = 0; k < m; ++k) {
+                                  l4 += detail::V4{t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
+                                  l2 += detail::V2{t.t[4][k], t.t[5][k]};
+                                }
                               });
         double* si = sym + 6 * std::size_t{i};
-        for (int k = 0; k < 6; ++k) si[k] += l[k];
+        for (int k = 0; k < 4; ++k) si[k] += l4[k];
+        for (int k = 0; k < 2; ++k) si[4 + k] += l2[k];
       });
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < nf; ++i) {
@@ -561,8 +582,8 @@ struct StepKernel {
   // Continuity (eq. 15) of fluid and boundary particles and momentum (eq. 17) of the fluid, one
   // evaluation per pair: the fluid neighbour j receives the opposite acceleration and its own
   // continuity term; a boundary particle (dynamic boundary) receives its continuity term only.
-  static void forces_pass(ParticleStore& P, const NeighbourList& L, const PairLaw& law,
-                          const Kernel<Shape>& K, const SolverSettings& st) {
+  static void forces_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
+                          const PairLaw& law, const Kernel<Shape>& K, const SolverSettings& st) {
     const double gx = st.gravity_m_s2[0], gy = st.gravity_m_s2[1], gz = st.gravity_m_s2[2];
     const std::size_t nf = P.fluid_count, n = P.size(), wall_begin = P.wall_begin;
     double* ax = P.ax.data();
@@ -575,7 +596,7 @@ struct StepKernel {
       for (std::size_t i = 0; i < nf; ++i) ax[i] = ay[i] = az[i] = cont[i] = 0.0;
 #pragma omp for schedule(static)
       for (std::size_t i = wall_begin; i < n; ++i) cont[i] = 0.0;
-      detail::for_each_coloured(L, [&](std::uint32_t i) {
+      detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
         const typename PairLaw::Own o = law.own(i);
         double a[3] = {0.0, 0.0, 0.0};
         double cont_i = 0.0;

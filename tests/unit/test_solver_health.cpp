@@ -230,3 +230,15 @@ TEST(Solver, HealthCheckNamesANonFiniteParticle) {
     EXPECT_NE(std::string(e.what()).find("particle"), std::string::npos);
   }
 }
+
+TEST(Solver, RefusesAMovingBoundaryParticle) {
+  // The wall laws mirror the fluid's velocity about walls at rest and never read a boundary
+  // particle's own velocity: one that moves would be silently wrong, so it is refused.
+  Case c = small_dam_break();
+  std::size_t wall = 0;
+  while (c.particles.kind[wall] != sph::Kind::boundary) ++wall;
+  c.particles.vz[wall] = 0.1;
+  EXPECT_THROW(sph::Solver(c.settings, c.particles), std::invalid_argument);
+  c.particles.vz[wall] = 0.0;
+  EXPECT_NO_THROW(sph::Solver(c.settings, c.particles));
+}

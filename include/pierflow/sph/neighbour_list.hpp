@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "pierflow/sph/cell_grid.hpp"
@@ -64,9 +65,13 @@ class NeighbourList {
   std::span<const Run> task_runs(std::uint32_t t) const {
     return std::span(runs_).subspan(task_off_[t], task_off_[t + 1] - task_off_[t]);
   }
-  // The work of the tasks before task t (particles plus list entries), t = 0 .. tasks: the
-  // threads share a colour's tasks by it.
+  std::uint32_t tasks() const { return colour_off_.back(); }
+  // The work of the tasks before task t (particles plus list entries), t = 0 .. tasks().
   std::uint64_t work_before(std::uint32_t t) const { return task_work_[t]; }
+  // The block of the fluid grid that task t covers, 0 .. blocks() - 1: the same block keeps its
+  // number from one rebuild to the next.
+  std::uint32_t task_block(std::uint32_t t) const { return task_block_[t]; }
+  std::uint32_t blocks() const { return blocks_; }
 
   std::size_t entries() const { return index_.size(); }
   // Heap bytes the lists hold.
@@ -85,6 +90,35 @@ class NeighbourList {
   std::vector<std::uint32_t> task_off_;    // tasks + 1 offsets into runs_
   std::vector<std::uint64_t> task_work_;   // tasks + 1 prefix sums of the tasks' work
   std::vector<std::uint32_t> colour_off_;  // colours + 1 offsets into the tasks
+  std::vector<std::uint32_t> task_block_;  // block of each task
+  std::uint32_t blocks_ = 0;
+};
+
+// How the threads share each colour's tasks in one pass: contiguous shares (a thread keeps to
+// one part of the domain from colour to colour, and its particles stay in its own cache),
+// balanced by the seconds each task's block took in the pass's last run, or by the tasks' work
+// (particles plus list entries) until that is known. Measured times balance what a work count
+// cannot tell apart (wall and fluid pairs, neighbours within the support or only in the skin,
+// caches): on the flume scene the work count left one of 2 threads idle for a quarter of the
+// pair passes (docs/performance.md). The shares decide only which thread runs a task: the tasks
+// of one colour write disjoint particles, so the sums are bitwise the same for any shares.
+class TaskBalance {
+ public:
+  // Before a pass: the estimates for the tasks of the lists (one thread).
+  void plan(const NeighbourList& list);
+  // The tasks [first, end) of colour c that thread me of nt runs.
+  std::pair<std::uint32_t, std::uint32_t> share(const NeighbourList& list, std::size_t c,
+                                                unsigned me, unsigned nt) const;
+  // The seconds task t took; each task is run, and reported, by one thread.
+  void took(std::uint32_t t, double seconds) { took_[t] = seconds; }
+  // After a pass: keeps what each block took (one thread).
+  void record(const NeighbourList& list);
+
+ private:
+  std::vector<double> block_s_;  // seconds each block took in the last run, < 0 not known
+  std::vector<double> took_;     // seconds per task in this run
+  std::vector<double> before_;   // prefix sums of the tasks' estimates, tasks + 1
+  double s_per_work_ = 1.0;      // seconds per unit of work in the last run
 };
 
 }  // namespace pierflow::sph
