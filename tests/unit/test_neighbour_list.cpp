@@ -1,5 +1,6 @@
-// The half neighbour lists hold every pair within the radius exactly once, and their colour
-// schedule never lets two tasks of one colour write the same particle (neighbour_list.hpp).
+// The half neighbour lists hold every pair within the radius exactly once, their colour
+// schedule never lets two tasks of one colour write the same particle, and the threads' shares
+// of a colour cover its tasks once, balanced by measured times (neighbour_list.hpp).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -146,5 +147,66 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{{true, true, false}, {0.305, 0.605, 0.41}},    // 3 and 6
                       Case{{true, true, true}, {0.805, 0.405, 1.005}},    // 8, 4, 10
                       Case{{true, true, true}, {0.505, 0.705, 0.305}}));  // 5, 7, 3
+
+// The balance hands every task of a colour to exactly one thread, in contiguous shares, and
+// cuts them by the seconds the tasks' blocks took in the pass's last run.
+TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
+  Domain dom;
+  dom.lo = {-0.1, 0.2, 0.0};
+  dom.hi = {0.85, 0.82, 0.41};
+  const double radius = 0.1;
+  CellGrid fg(dom, radius), wg(dom, radius);
+  const Store s = sorted_store(dom, fg, wg, 2500, 800);
+  NeighbourList list;
+  list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
+  ASSERT_GT(list.tasks(), 8u);
+  std::set<std::uint32_t> blocks;
+  for (std::uint32_t t = 0; t < list.tasks(); ++t) {
+    ASSERT_LT(list.task_block(t), list.blocks());
+    ASSERT_TRUE(blocks.insert(list.task_block(t)).second) << "two tasks of block " << t;
+  }
+
+  auto check_cover = [&](const TaskBalance& balance) {
+    for (unsigned nt = 1; nt <= 4; ++nt) {
+      for (std::size_t c = 0; c < list.colours(); ++c) {
+        std::uint32_t next = list.colour_first(c);
+        for (unsigned me = 0; me < nt; ++me) {
+          const auto [first, end] = balance.share(list, c, me, nt);
+          if (first == end) continue;
+          ASSERT_EQ(first, next) << "colour " << c << ", thread " << me << " of " << nt;
+          next = end;
+        }
+        ASSERT_EQ(next, list.colour_first(c + 1)) << "colour " << c << ": a task left out";
+      }
+    }
+  };
+  TaskBalance balance;
+  balance.plan(list);  // nothing measured yet: by work
+  check_cover(balance);
+
+  // One run in which the first task of every colour took a thousand times as long as any other:
+  // with 2 threads it is the first thread's whole share (by work it would get about half).
+  auto cost = [&](std::uint32_t t) {
+    for (std::size_t c = 0; c < list.colours(); ++c)
+      if (t == list.colour_first(c)) return 1000.0;
+    return 1.0;
+  };
+  for (std::uint32_t t = 0; t < list.tasks(); ++t) balance.took(t, cost(t));
+  balance.record(list);
+  // Rebuilt from the same positions: the blocks keep their numbers and their times.
+  list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
+  balance.plan(list);
+  check_cover(balance);
+  int checked = 0;
+  for (std::size_t c = 0; c < list.colours(); ++c) {
+    const std::uint32_t tb = list.colour_first(c), te = list.colour_first(c + 1);
+    if (te - tb < 3) continue;
+    ++checked;
+    const auto [first, end] = balance.share(list, c, 0, 2);
+    EXPECT_EQ(first, tb);
+    EXPECT_EQ(end, tb + 1) << "colour " << c << ": the first thread also took tasks up to " << end;
+  }
+  EXPECT_GT(checked, 0);
+}
 
 }  // namespace
