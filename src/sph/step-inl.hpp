@@ -134,13 +134,11 @@ inline void for_each_in_ranges(const ParticleStore& P, double xi, double yi, dou
 }
 
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
-// of one colour shared among the threads by the pass's balance (neighbour_list.hpp), the colours
-// one after the other; the balance learns what each task took. Must be called by every thread of
-// a parallel region.
+// of one colour shared among the threads by the pass's balance (neighbour_list.hpp, planned for
+// these lists), the colours one after the other; the balance learns what each task took. Must be
+// called by every thread of a parallel region.
 template <class F>
 inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& visit) {
-#pragma omp single
-  balance.plan(L);
   const auto nt = static_cast<unsigned>(omp_get_num_threads());
   const auto me = static_cast<unsigned>(omp_get_thread_num());
   for (std::size_t c = 0; c < L.colours(); ++c) {
@@ -156,6 +154,24 @@ inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& 
   }
 #pragma omp single
   balance.record(L);
+}
+
+// Calls visit(i) for the active fluid particles of the tasks that the calling thread runs in the
+// balance's shares (planned for these lists), every colour, without waiting: a per-particle loop
+// that keeps each particle on the thread that works on it in the pair passes, and in that
+// thread's cache. A per-particle loop gives the same results on any partition.
+template <class F>
+inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F&& visit) {
+  const auto nt = static_cast<unsigned>(omp_get_num_threads());
+  const auto me = static_cast<unsigned>(omp_get_thread_num());
+  for (std::size_t c = 0; c < L.colours(); ++c) {
+    const auto [first, end] = balance.share(L, c, me, nt);
+    for (std::uint32_t t = first; t < end; ++t) {
+      for (const NeighbourList::Run& run : L.task_runs(t)) {
+        for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
+      }
+    }
+  }
 }
 
 // Vectors of 4 and 2 doubles (GCC and Clang vector extensions): each operation acts lane by lane,
@@ -405,6 +421,8 @@ struct StepKernel {
     const double* rho = P.rho.data();
 #pragma omp parallel
     {
+#pragma omp single
+      balance.plan(L);
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < nf; ++i) num[i] = w0, den[i] = w0 / P.rho[i];
       double w[detail::Near::capacity], w_rho[detail::Near::capacity];  // W_ij, W_ij / rho_j
@@ -519,8 +537,11 @@ struct StepKernel {
     double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
     {
-#pragma omp for schedule(static)
-      for (std::size_t k = 0; k < 6 * std::size_t{nf}; ++k) sym[k] = 0.0;
+#pragma omp single
+      balance.plan(L);
+      detail::for_each_owned(
+          L, balance, [&](std::uint32_t i) { std::fill_n(sym + 6 * std::size_t{i}, 6, 0.0); });
+#pragma omp barrier
       RatesTerms t;
       detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
         const double v_i[3] = {P.vx[i], P.vy[i], P.vz[i]};
@@ -559,8 +580,7 @@ struct StepKernel {
         for (int k = 0; k < 4; ++k) si[k] += l4[k];
         for (int k = 0; k < 2; ++k) si[4 + k] += l2[k];
       });
-#pragma omp for schedule(static)
-      for (std::uint32_t i = 0; i < nf; ++i) {
+      detail::for_each_owned(L, balance, [&](std::uint32_t i) {
         const double* g = sym + 6 * std::size_t{i};
         // deviatoric strain rate e_dot (eqs. 3-4) and gamma_dot = sqrt(2 e_dot : e_dot) (eq. 2)
         const double tr3 = (g[0] + g[1] + g[2]) / 3.0;
@@ -574,7 +594,7 @@ struct StepKernel {
         if constexpr (Fx::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
         P.eta[i] = eta;
         eta_max = std::max(eta_max, eta);
-      }
+      });
     }
     return eta_max;
   }
@@ -585,15 +605,17 @@ struct StepKernel {
   static void forces_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
                           const PairLaw& law, const Kernel<Shape>& K, const SolverSettings& st) {
     const double gx = st.gravity_m_s2[0], gy = st.gravity_m_s2[1], gz = st.gravity_m_s2[2];
-    const std::size_t nf = P.fluid_count, n = P.size(), wall_begin = P.wall_begin;
+    const std::size_t n = P.size(), wall_begin = P.wall_begin;
     double* ax = P.ax.data();
     double* ay = P.ay.data();
     double* az = P.az.data();
     double* cont = P.drho.data();  // sum of V_j v_ij . grad_i W_ij, then rho_i times it
 #pragma omp parallel
     {
-#pragma omp for schedule(static) nowait
-      for (std::size_t i = 0; i < nf; ++i) ax[i] = ay[i] = az[i] = cont[i] = 0.0;
+#pragma omp single
+      balance.plan(L);
+      detail::for_each_owned(L, balance,
+                             [&](std::uint32_t i) { ax[i] = ay[i] = az[i] = cont[i] = 0.0; });
 #pragma omp for schedule(static)
       for (std::size_t i = wall_begin; i < n; ++i) cont[i] = 0.0;
       detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
@@ -628,11 +650,10 @@ struct StepKernel {
         ax[i] += a[0], ay[i] += a[1], az[i] += a[2];
         cont[i] += cont_i;
       });
-#pragma omp for schedule(static) nowait
-      for (std::size_t i = 0; i < nf; ++i) {
+      detail::for_each_owned(L, balance, [&](std::uint32_t i) {
         ax[i] += gx, ay[i] += gy, az[i] += gz;
         cont[i] *= P.rho[i];
-      }
+      });
 #pragma omp for schedule(static)
       for (std::size_t i = wall_begin; i < n; ++i) cont[i] *= P.rho[i];
     }
@@ -734,7 +755,7 @@ struct StepKernel {
   static void integrate(Solver& s, double dt) {
     ParticleStore& P = s.store_;
     const SolverSettings& st = s.settings_;
-    const std::size_t n = P.size(), nf = P.fluid_count;
+    const std::size_t n = P.size();
     const double rho0 = st.rho0_kg_m3;
     const double kick = 0.5 * (s.dt_s_ + dt);  // spacing of the half steps n-1/2 -> n+1/2
     const double half = 0.5 * dt;
@@ -750,10 +771,11 @@ struct StepKernel {
     std::size_t bad = n;   // lowest index failing the health check
     std::size_t left = 0;  // fluid particles that left the domain in this step
     double move2 = 0.0;    // largest squared displacement since the lists were built
+    const Solver::Impl& im = *s.impl_;
 #pragma omp parallel reduction(min : bad) reduction(+ : left) reduction(max : move2)
     {
-#pragma omp for schedule(static) nowait
-      for (std::size_t i = 0; i < nf; ++i) {
+      // the fluid on the threads of the momentum pass just run (its shares)
+      detail::for_each_owned(im.list, im.forces_balance, [&](std::uint32_t i) {
         P.rho_half[i] += kick * P.drho[i];
         P.rho[i] = P.rho_half[i] + half * P.drho[i];
         P.vhx[i] += kick * P.ax[i], P.vhy[i] += kick * P.ay[i], P.vhz[i] += kick * P.az[i];
@@ -766,8 +788,8 @@ struct StepKernel {
         left += outside(dom, P.x[i], P.y[i], P.z[i]);
         const bool ok = detail::finite_all(P.x[i], P.y[i], P.z[i]) &&
                         detail::finite_all(P.vx[i], P.vy[i], P.vz[i]) && healthy(P.rho[i]);
-        if (!ok) bad = std::min(bad, i);
-      }
+        if (!ok) bad = std::min<std::size_t>(bad, i);
+      });
       // boundary particles: only the density evolves (dynamic boundary, MODEL.md §3)
 #pragma omp for schedule(static)
       for (std::size_t i = wall_begin; i < n; ++i) {
