@@ -205,12 +205,12 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   for (int a = 0; a < 3; ++a) {
     ax[a] = a == uncut ? AxisBlocks{{0, n[a]}, {0}, 1} : axis_blocks(n[a], dom.periodic[a]);
   }
-  blocks_ = static_cast<std::uint32_t>((ax[0].first.size() - 1) * (ax[1].first.size() - 1) *
-                                       (ax[2].first.size() - 1));
+  const std::size_t nbx = ax[0].first.size() - 1, nby = ax[1].first.size() - 1;
+  blocks_ = static_cast<std::uint32_t>(nbx * nby * (ax[2].first.size() - 1));
   task_block_.clear();
   runs_.clear();
   task_off_.assign(1, 0);
-  task_work_.assign(1, 0);
+  task_work_.clear();
   colour_off_.assign(1, 0);
   for (int kz = 0; kz < ax[2].colours; ++kz) {
     for (int ky = 0; ky < ax[1].colours; ++ky) {
@@ -234,13 +234,12 @@ void NeighbourList::build_schedule(const CellGrid& g) {
               if (runs_.size() > before) {
                 task_off_.push_back(static_cast<std::uint32_t>(runs_.size()));
                 // a task's work: its particles and their list entries
-                std::uint64_t w = task_work_.back();
+                std::uint64_t w = 0;
                 for (std::size_t r = before; r < runs_.size(); ++r)
                   w += (runs_[r].end - runs_[r].begin) +
                        (fluid_off_[2 * runs_[r].end] - fluid_off_[2 * runs_[r].begin]);
                 task_work_.push_back(w);
-                task_block_.push_back(static_cast<std::uint32_t>(
-                    bx + (ax[0].first.size() - 1) * (by + (ax[1].first.size() - 1) * bz)));
+                task_block_.push_back(static_cast<std::uint32_t>(bx + nbx * (by + nby * bz)));
               }
             }
           }
@@ -259,7 +258,7 @@ void TaskBalance::plan(const NeighbourList& list) {
   before_[0] = 0.0;
   for (std::uint32_t t = 0; t < tasks; ++t) {
     const double known = block_s_[list.task_block(t)];
-    const double work = static_cast<double>(list.work_before(t + 1) - list.work_before(t));
+    const double work = static_cast<double>(list.task_work(t));
     // never zero, so that every task falls in some thread's share
     before_[t + 1] = before_[t] + std::max(known >= 0.0 ? known : work * s_per_work_, 1e-12);
   }
@@ -286,7 +285,7 @@ void TaskBalance::record(const NeighbourList& list) {
     if (took_[t] < 0.0) continue;
     block_s_[list.task_block(t)] = took_[t];
     seconds += took_[t];
-    work += static_cast<double>(list.work_before(t + 1) - list.work_before(t));
+    work += static_cast<double>(list.task_work(t));
   }
   if (seconds > 0.0 && work > 0.0) s_per_work_ = seconds / work;
 }

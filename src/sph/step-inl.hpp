@@ -133,6 +133,14 @@ inline void for_each_in_ranges(const ParticleStore& P, double xi, double yi, dou
   if (m > 0) f(near, m);
 }
 
+// Calls visit(i) for the fluid particles of task t, in order.
+template <class F>
+inline void for_each_in_task(const NeighbourList& L, std::uint32_t t, F& visit) {
+  for (const NeighbourList::Run& run : L.task_runs(t)) {
+    for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
+  }
+}
+
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
 // of one colour shared among the threads by the pass's balance (neighbour_list.hpp, planned for
 // these lists), the colours one after the other; the balance learns what each task took. Must be
@@ -145,9 +153,7 @@ inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& 
     const auto [first, end] = balance.share(L, c, me, nt);
     for (std::uint32_t t = first; t < end; ++t) {
       const double t0 = omp_get_wtime();
-      for (const NeighbourList::Run& run : L.task_runs(t)) {
-        for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
-      }
+      for_each_in_task(L, t, visit);
       balance.took(t, omp_get_wtime() - t0);
     }
 #pragma omp barrier
@@ -166,11 +172,7 @@ inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F
   const auto me = static_cast<unsigned>(omp_get_thread_num());
   for (std::size_t c = 0; c < L.colours(); ++c) {
     const auto [first, end] = balance.share(L, c, me, nt);
-    for (std::uint32_t t = first; t < end; ++t) {
-      for (const NeighbourList::Run& run : L.task_runs(t)) {
-        for (std::uint32_t i = run.begin; i < run.end; ++i) visit(i);
-      }
-    }
+    for (std::uint32_t t = first; t < end; ++t) for_each_in_task(L, t, visit);
   }
 }
 

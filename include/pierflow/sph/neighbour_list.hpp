@@ -66,8 +66,8 @@ class NeighbourList {
     return std::span(runs_).subspan(task_off_[t], task_off_[t + 1] - task_off_[t]);
   }
   std::uint32_t tasks() const { return colour_off_.back(); }
-  // The work of the tasks before task t (particles plus list entries), t = 0 .. tasks().
-  std::uint64_t work_before(std::uint32_t t) const { return task_work_[t]; }
+  // The work of task t: its particles plus their list entries.
+  std::uint64_t task_work(std::uint32_t t) const { return task_work_[t]; }
   // The block of the fluid grid that task t covers, 0 .. blocks() - 1: the same block keeps its
   // number from one rebuild to the next.
   std::uint32_t task_block(std::uint32_t t) const { return task_block_[t]; }
@@ -88,7 +88,7 @@ class NeighbourList {
   std::array<std::array<double, 3>, 27> shift_{};
   std::vector<Run> runs_;
   std::vector<std::uint32_t> task_off_;    // tasks + 1 offsets into runs_
-  std::vector<std::uint64_t> task_work_;   // tasks + 1 prefix sums of the tasks' work
+  std::vector<std::uint64_t> task_work_;   // work of each task
   std::vector<std::uint32_t> colour_off_;  // colours + 1 offsets into the tasks
   std::vector<std::uint32_t> task_block_;  // block of each task
   std::uint32_t blocks_ = 0;
