@@ -100,17 +100,22 @@ std::uint32_t candidates(const NeighbourRange* rg, int nr) {
   return c;
 }
 
-// The blocks of one grid axis: first cells (then the cell count) and colours. Blocks are 2 cells
-// wide; on a periodic axis the last block takes an odd cell (3 wide), and of an odd number of
-// blocks the last gets a third colour, so that two blocks of one colour are at least two cells
-// apart across the wrap as well.
+// The blocks of one grid axis: first cells (then the cell count) and colours. Two blocks of one
+// colour must be at least two cells apart (across a periodic wrap too), as a pair reaches one
+// cell beyond the block of i.
 struct AxisBlocks {
   std::vector<int> first;
   std::vector<int> colour;
   int colours = 1;
 };
 
-AxisBlocks axis_blocks(int cells, bool periodic) {
+void count_colours(AxisBlocks& a) {
+  a.colours = *std::max_element(a.colour.begin(), a.colour.end()) + 1;
+}
+
+// Blocks 2 cells wide, coloured alternately 0, 1; on a periodic axis the last block takes an odd
+// cell (3 wide), and of an odd number of blocks the last gets a third colour.
+AxisBlocks two_cell_blocks(int cells, bool periodic) {
   AxisBlocks a;
   const int nb = periodic ? std::max(1, cells / 2) : (cells + 1) / 2;
   for (int b = 0; b < nb; ++b) {
@@ -119,8 +124,40 @@ AxisBlocks axis_blocks(int cells, bool periodic) {
   }
   a.first.push_back(cells);
   if (periodic && nb > 1 && nb % 2 == 1) a.colour.back() = 2;
-  a.colours = *std::max_element(a.colour.begin(), a.colour.end()) + 1;
+  count_colours(a);
   return a;
+}
+
+// Blocks 1 cell wide, coloured 0, 1, 2 in turn; on a periodic axis a multiple of 3 blocks, the
+// last ones taking the one or two cells left over (2 wide).
+AxisBlocks one_cell_blocks(int cells, bool periodic) {
+  AxisBlocks a;
+  const int nb = periodic ? std::max(1, cells / 3 * 3) : cells;
+  const int wide_from = periodic ? nb - (cells - nb) : nb;  // blocks from here on are 2 wide
+  for (int b = 0; b < nb; ++b) {
+    a.first.push_back(b + std::max(0, b - wide_from));
+    a.colour.push_back(b % 3);
+  }
+  a.first.push_back(cells);
+  count_colours(a);
+  return a;
+}
+
+// The fewest blocks of any colour.
+int fewest_per_colour(const AxisBlocks& a) {
+  std::vector<int> per(a.colours, 0);
+  for (int c : a.colour) ++per[c];
+  return *std::min_element(per.begin(), per.end());
+}
+
+// 2-cell blocks; on an axis of under 8 cells where some colour gets only one of them, 1-cell
+// blocks in 3 colours if that gives every colour more, so that the threads have tasks to share
+// in each colour of a small domain.
+AxisBlocks axis_blocks(int cells, bool periodic) {
+  AxisBlocks two = two_cell_blocks(cells, periodic);
+  if (cells >= 8 || fewest_per_colour(two) >= 2) return two;
+  AxisBlocks one = one_cell_blocks(cells, periodic);
+  return fewest_per_colour(one) > fewest_per_colour(two) ? one : two;
 }
 
 }  // namespace

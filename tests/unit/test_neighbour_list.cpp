@@ -141,12 +141,33 @@ TEST_P(NeighbourListTest, HoldsEveryPairOnceAndColoursWriteDisjointParticles) {
 INSTANTIATE_TEST_SUITE_P(
     Domains, NeighbourListTest,
     ::testing::Values(Case{{false, false, false}, {0.95, 0.62, 0.41}},
+                      Case{{false, false, false}, {0.95, 0.58, 0.41}},    // 10, 6, 5
                       Case{{true, false, false}, {0.705, 0.62, 0.41}},    // 7 periodic cells
                       Case{{true, false, false}, {0.905, 0.62, 0.41}},    // 9
                       Case{{false, true, false}, {0.95, 0.505, 0.41}},    // 5
                       Case{{true, true, false}, {0.305, 0.605, 0.41}},    // 3 and 6
                       Case{{true, true, true}, {0.805, 0.405, 1.005}},    // 8, 4, 10
                       Case{{true, true, true}, {0.505, 0.705, 0.305}}));  // 5, 7, 3
+
+// A small domain still gives the threads tasks to share in every colour: a periodic cube of 7
+// cells a side (about 1e4 particles at the benchmark's spacing) is cut 1 cell wide in 3 colours
+// per cut axis, 6 blocks per cut axis (the last 2 cells wide), so every one of its 9 colours has
+// 4 columns; 2-cell columns would leave one per colour, and one thread working alone.
+TEST(NeighbourList, SmallDomainsGiveEveryColourTasksToShare) {
+  Domain dom;
+  dom.lo = {0.0, 0.0, 0.0};
+  dom.hi = {0.705, 0.705, 0.705};
+  dom.periodic = {true, true, true};
+  const double radius = 0.1;
+  CellGrid fg(dom, radius), wg(dom, radius);
+  ASSERT_EQ(fg.cells(), (std::array<int, 3>{7, 7, 7}));
+  const Store s = sorted_store(dom, fg, wg, 2500, 0);
+  NeighbourList list;
+  list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
+  ASSERT_EQ(list.colours(), 9u);
+  for (std::size_t c = 0; c < list.colours(); ++c)
+    EXPECT_EQ(list.colour_first(c + 1) - list.colour_first(c), 4u) << "colour " << c;
+}
 
 // The balance hands every task of a colour to exactly one thread, in contiguous shares, and
 // cuts them by the seconds the tasks' blocks took in the pass's last run.

@@ -11,11 +11,12 @@
 //
 // Adding to the neighbour j from the thread that handles i would race, so the passes follow a
 // colour schedule (docs/theory.md §5): the fluid grid is cut into columns of 2 x 2 cells along
-// its shortest axis, and the columns are coloured so that two of one colour are two cells apart. A
-// pair reaches at most one cell out of the column of i, so the tasks of one colour write disjoint
-// particles and run in parallel; the colours run one after the other. Every particle therefore
-// receives its pair terms in one fixed order (colour, task, list order), whatever the number of
-// threads: the sums are bitwise independent of the thread count.
+// its shortest axis (1 cell wide across a short axis, so that a small domain still has columns
+// to share in every colour), and the columns are coloured so that two of one colour are at least
+// two cells apart. A pair reaches at most one cell out of the column of i, so the tasks of one
+// colour write disjoint particles and run in parallel; the colours run one after the other.
+// Every particle therefore receives its pair terms in one fixed order (colour, task, list
+// order), whatever the number of threads: the sums are bitwise independent of the thread count.
 #include <array>
 #include <cstddef>
 #include <cstdint>
