@@ -128,11 +128,11 @@ AxisBlocks two_cell_blocks(int cells, bool periodic) {
   return a;
 }
 
-// Blocks 1 cell wide, coloured 0, 1, 2 in turn; on a periodic axis a multiple of 3 blocks, the
-// last ones taking the one or two cells left over (2 wide).
+// Blocks 1 cell wide, coloured 0, 1, 2 in turn; on a periodic axis (3 cells or more, as the grid
+// ensures) a multiple of 3 blocks, the last one or two taking the cells left over (2 wide).
 AxisBlocks one_cell_blocks(int cells, bool periodic) {
   AxisBlocks a;
-  const int nb = periodic ? std::max(1, cells / 3 * 3) : cells;
+  const int nb = periodic ? cells / 3 * 3 : cells;
   const int wide_from = periodic ? nb - (cells - nb) : nb;  // blocks from here on are 2 wide
   for (int b = 0; b < nb; ++b) {
     a.first.push_back(b + std::max(0, b - wide_from));
@@ -155,9 +155,10 @@ int fewest_per_colour(const AxisBlocks& a) {
 // in each colour of a small domain.
 AxisBlocks axis_blocks(int cells, bool periodic) {
   AxisBlocks two = two_cell_blocks(cells, periodic);
-  if (cells >= 8 || fewest_per_colour(two) >= 2) return two;
+  const int fewest = fewest_per_colour(two);
+  if (cells >= 8 || fewest >= 2) return two;
   AxisBlocks one = one_cell_blocks(cells, periodic);
-  return fewest_per_colour(one) > fewest_per_colour(two) ? one : two;
+  return fewest_per_colour(one) > fewest ? one : two;
 }
 
 }  // namespace
