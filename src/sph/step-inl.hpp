@@ -520,6 +520,30 @@ struct StepKernel {
     }
   }
 
+  // The sums of the fluid pairs of a chunk, in list order: i's (its lanes l4, l2, see detail::V4)
+  // over the neighbours' volumes, and each neighbour's over i's. A function apart, whose
+  // restrict-qualified parameters let i's sums stay in registers through the scatter: inlined,
+  // they were kept in memory, stored and reloaded for every pair.
+  [[gnu::noinline]] static void rates_scatter(const RatesTerms& __restrict t,
+                                              const detail::Near& __restrict nb, std::uint32_t m,
+                                              double vol_i, double* __restrict sym,
+                                              detail::V4& __restrict l4, detail::V2& __restrict l2) {
+    detail::V4 li4 = l4;
+    detail::V2 li2 = l2;
+    for (std::uint32_t k = 0; k < m; ++k) {
+      const detail::V4 t4 = {t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
+      const detail::V2 t2 = {t.t[4][k], t.t[5][k]};
+      li4 += t.vol_j[k] * t4, li2 += t.vol_j[k] * t2;
+      double* sj = sym + 6 * std::size_t{nb.j[k]};
+      detail::V4 s4;
+      detail::V2 s2;
+      std::memcpy(&s4, sj, sizeof s4), std::memcpy(&s2, sj + 4, sizeof s2);
+      s4 += vol_i * t4, s2 += vol_i * t2;
+      std::memcpy(sj, &s4, sizeof s4), std::memcpy(sj + 4, &s2, sizeof s2);
+    }
+    l4 = li4, l2 = li2;
+  }
+
   // Strain rate (eqs. 2-4, SPH gradient of v) and the effective viscosity of every fluid
   // particle: regularised Bingham / Drucker–Prager (eqs. 1, 6, laws.hpp) with a yield stress,
   // plus the Smagorinsky eddy viscosity with the closure; walls enter with their no-slip
@@ -555,20 +579,7 @@ struct StepKernel {
             P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
             [&](const detail::Near& nb, std::uint32_t m) {
               rates_terms<false>(pair, v_i, nb, m, t);
-              detail::V4 li4 = l4;  // in registers: the scatter cannot alias it
-              detail::V2 li2 = l2;
-              for (std::uint32_t k = 0; k < m; ++k) {
-                const detail::V4 t4 = {t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
-                const detail::V2 t2 = {t.t[4][k], t.t[5][k]};
-                li4 += t.vol_j[k] * t4, li2 += t.vol_j[k] * t2;
-                double* sj = sym + 6 * std::size_t{nb.j[k]};
-                detail::V4 s4;
-                detail::V2 s2;
-                std::memcpy(&s4, sj, sizeof s4), std::memcpy(&s2, sj + 4, sizeof s2);
-                s4 += vol_i * t4, s2 += vol_i * t2;
-                std::memcpy(sj, &s4, sizeof s4), std::memcpy(sj + 4, &s2, sizeof s2);
-              }
-              l4 = li4, l2 = li2;
+              rates_scatter(t, nb, m, vol_i, sym, l4, l2);
             });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {

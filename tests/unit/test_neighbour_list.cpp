@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "pierflow/sph/neighbour_list.hpp"
+// the pair selection of the solver's passes (a header of the solver's own)
+#include "../../src/sph/step-inl.hpp"
 
 using namespace pierflow::sph;
 
@@ -228,6 +230,62 @@ TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
     EXPECT_EQ(end, tb + 1) << "colour " << c << ": the first thread also took tasks up to " << end;
   }
   EXPECT_GT(checked, 0);
+}
+
+// The passes' pair selection (detail::for_each_near, which compacts each chunk of list entries
+// without a branch per entry) hands over exactly the listed pairs within the support, r2 > 0, in
+// list order, with x_ij and r2 bitwise as computed one entry at a time, in chunks of at most its
+// capacity: here particles have up to about 180 fluid entries, so that chunks fill and break.
+TEST(PairSelection, HandsOverTheListedPairsWithinTheSupportInListOrder) {
+  Domain dom;
+  dom.lo = {-0.1, 0.2, 0.0};
+  dom.hi = {0.85, 0.82, 0.41};
+  const double radius = 0.1, support = radius / 1.15, support2 = support * support;
+  CellGrid fg(dom, radius), wg(dom, radius);
+  const Store s = sorted_store(dom, fg, wg, 20000, 3000);
+  NeighbourList list;
+  list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
+  ParticleStore P;
+  P.x = s.x, P.y = s.y, P.z = s.z;
+  P.fluid_count = s.nf, P.wall_begin = s.wall_begin;
+  std::uint32_t longest = 0;
+  std::size_t pairs = 0;
+  for (std::uint32_t i = 0; i < s.nf; ++i) {
+    for (const auto& [b, e] : {std::pair{list.fluid_first(i), list.wall_first(i)},
+                              std::pair{list.wall_first(i), list.fluid_end(i)}}) {
+      longest = std::max(longest, e - b);
+      std::uint32_t k = b;  // the next list entry to compare with
+      detail::for_each_near(P, list, i, b, e, support2, [&](const detail::Near& nb, std::uint32_t m) {
+        ASSERT_LE(m, detail::Near::capacity);
+        for (std::uint32_t q = 0; q < m; ++q, ++k) {
+          // the reference: the entries one at a time, those outside the support skipped
+          double dx, dy, dz, r2;
+          for (;; ++k) {
+            ASSERT_LT(k, e) << "particle " << i << ": a pair handed over that is not listed";
+            const std::uint32_t j = list.index()[k];
+            dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+            r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 < support2 && r2 > 0.0) break;
+          }
+          ASSERT_EQ(nb.j[q], list.index()[k]) << "particle " << i << ", entry " << k;
+          ASSERT_EQ(nb.dx[q], dx);
+          ASSERT_EQ(nb.dy[q], dy);
+          ASSERT_EQ(nb.dz[q], dz);
+          ASSERT_EQ(nb.r2[q], r2);
+          ++pairs;
+        }
+      });
+      // no listed pair within the support left out after the last one handed over
+      for (; k < e; ++k) {
+        const std::uint32_t j = list.index()[k];
+        const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        ASSERT_FALSE(r2 < support2 && r2 > 0.0) << "particle " << i << ": entry " << k << " left out";
+      }
+    }
+  }
+  EXPECT_GT(longest, detail::Near::capacity);
+  EXPECT_GT(pairs, 100000u);
 }
 
 }  // namespace
