@@ -235,7 +235,7 @@ TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
 // The passes' pair selection (detail::for_each_near, which compacts each chunk of list entries
 // without a branch per entry) hands over exactly the listed pairs within the support, r2 > 0, in
 // list order, with x_ij and r2 bitwise as computed one entry at a time, in chunks of at most its
-// capacity: here particles have up to about 180 fluid entries, so that chunks fill and break.
+// capacity: here some particles have more entries than a chunk holds, so that chunks fill.
 TEST(PairSelection, HandsOverTheListedPairsWithinTheSupportInListOrder) {
   Domain dom;
   dom.lo = {-0.1, 0.2, 0.0};
