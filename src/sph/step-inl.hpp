@@ -527,7 +527,8 @@ struct StepKernel {
   [[gnu::noinline]] static void rates_scatter(const RatesTerms& __restrict t,
                                               const detail::Near& __restrict nb, std::uint32_t m,
                                               double vol_i, double* __restrict sym,
-                                              detail::V4& __restrict l4, detail::V2& __restrict l2) {
+                                              detail::V4& __restrict l4,
+                                              detail::V2& __restrict l2) {
     detail::V4 li4 = l4;
     detail::V2 li2 = l2;
     for (std::uint32_t k = 0; k < m; ++k) {
@@ -575,12 +576,11 @@ struct StepKernel {
         // the 6 sums of i as lanes xx, yy, zz, xy and xz, yz (see detail::V4)
         detail::V4 l4 = {};
         detail::V2 l2 = {};
-        detail::for_each_near(
-            P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
-            [&](const detail::Near& nb, std::uint32_t m) {
-              rates_terms<false>(pair, v_i, nb, m, t);
-              rates_scatter(t, nb, m, vol_i, sym, l4, l2);
-            });
+        detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
+                              [&](const detail::Near& nb, std::uint32_t m) {
+                                rates_terms<false>(pair, v_i, nb, m, t);
+                                rates_scatter(t, nb, m, vol_i, sym, l4, l2);
+                              });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
                                 rates_terms<true>(pair, v_i, nb, m, t);

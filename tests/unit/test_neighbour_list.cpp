@@ -252,35 +252,38 @@ TEST(PairSelection, HandsOverTheListedPairsWithinTheSupportInListOrder) {
   std::size_t pairs = 0;
   for (std::uint32_t i = 0; i < s.nf; ++i) {
     for (const auto& [b, e] : {std::pair{list.fluid_first(i), list.wall_first(i)},
-                              std::pair{list.wall_first(i), list.fluid_end(i)}}) {
+                               std::pair{list.wall_first(i), list.fluid_end(i)}}) {
       longest = std::max(longest, e - b);
       std::uint32_t k = b;  // the next list entry to compare with
-      detail::for_each_near(P, list, i, b, e, support2, [&](const detail::Near& nb, std::uint32_t m) {
-        ASSERT_LE(m, detail::Near::capacity);
-        for (std::uint32_t q = 0; q < m; ++q, ++k) {
-          // the reference: the entries one at a time, those outside the support skipped
-          double dx, dy, dz, r2;
-          for (;; ++k) {
-            ASSERT_LT(k, e) << "particle " << i << ": a pair handed over that is not listed";
-            const std::uint32_t j = list.index()[k];
-            dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
-            r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 < support2 && r2 > 0.0) break;
-          }
-          ASSERT_EQ(nb.j[q], list.index()[k]) << "particle " << i << ", entry " << k;
-          ASSERT_EQ(nb.dx[q], dx);
-          ASSERT_EQ(nb.dy[q], dy);
-          ASSERT_EQ(nb.dz[q], dz);
-          ASSERT_EQ(nb.r2[q], r2);
-          ++pairs;
-        }
-      });
+      detail::for_each_near(
+          P, list, i, b, e, support2, [&](const detail::Near& nb, std::uint32_t m) {
+            ASSERT_LE(m, detail::Near::capacity);
+            for (std::uint32_t q = 0; q < m; ++q, ++k) {
+              // the reference: the entries one at a time, those outside the support skipped
+              double dx, dy, dz, r2;
+              for (;; ++k) {
+                ASSERT_LT(k, e) << "particle " << i << ": a pair handed over that is not listed";
+                const std::uint32_t j = list.index()[k];
+                dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
+                r2 = dx * dx + dy * dy + dz * dz;
+                if (r2 < support2 && r2 > 0.0) break;
+              }
+              ASSERT_EQ(nb.j[q], list.index()[k]) << "particle " << i << ", entry " << k;
+              ASSERT_EQ(nb.dx[q], dx);
+              ASSERT_EQ(nb.dy[q], dy);
+              ASSERT_EQ(nb.dz[q], dz);
+              ASSERT_EQ(nb.r2[q], r2);
+              ++pairs;
+            }
+          });
+      if (::testing::Test::HasFatalFailure()) return;  // one report, not one per particle
       // no listed pair within the support left out after the last one handed over
       for (; k < e; ++k) {
         const std::uint32_t j = list.index()[k];
         const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j], dz = s.z[i] - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        ASSERT_FALSE(r2 < support2 && r2 > 0.0) << "particle " << i << ": entry " << k << " left out";
+        ASSERT_FALSE(r2 < support2 && r2 > 0.0)
+            << "particle " << i << ": entry " << k << " left out";
       }
     }
   }
