@@ -66,11 +66,14 @@ struct Solver::Impl {
 namespace detail {
 
 // The listed neighbours of one particle within the support, a chunk at a time: x_ij = x_i -
-// (x_j + image shift) and r2 = |x_ij|^2, 0 < r2 < support^2, in list order.
+// (x_j + image shift), 0 < |x_ij|^2 < support^2, in list order. The squared distance is not
+// stored: the compaction is bound by its stores, and the pair loops recompute it in their SIMD
+// lanes with the same operations, so bitwise the same.
 struct Near {
   static constexpr std::uint32_t capacity = 128;
   std::uint32_t j[capacity];
-  double dx[capacity], dy[capacity], dz[capacity], r2[capacity];
+  double dx[capacity], dy[capacity], dz[capacity];
+  double r2(std::uint32_t k) const { return dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]; }
 };
 
 // Calls f(near, m) for the listed neighbours of particle i, entries [b, e), within the support,
@@ -93,7 +96,7 @@ inline void for_each_near(const ParticleStore& P, const NeighbourList& L, std::u
     std::uint32_t m = 0;
     auto keep = [&](std::uint32_t j, double dx, double dy, double dz) {
       const double r2 = dx * dx + dy * dy + dz * dz;
-      near.j[m] = j, near.dx[m] = dx, near.dy[m] = dy, near.dz[m] = dz, near.r2[m] = r2;
+      near.j[m] = j, near.dx[m] = dx, near.dy[m] = dy, near.dz[m] = dz;
       m += static_cast<std::uint32_t>((r2 < support2) & (r2 > 0.0));
     };
     if (image) {
@@ -125,7 +128,7 @@ inline void for_each_in_ranges(const ParticleStore& P, double xi, double yi, dou
     for (std::uint32_t j = rg[r].begin; j < rg[r].end; ++j) {
       const double dx = sx - P.x[j], dy = sy - P.y[j], dz = sz - P.z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      near.j[m] = j, near.dx[m] = dx, near.dy[m] = dy, near.dz[m] = dz, near.r2[m] = r2;
+      near.j[m] = j, near.dx[m] = dx, near.dy[m] = dy, near.dz[m] = dz;
       m += static_cast<std::uint32_t>(r2 < support2);
       if (m == Near::capacity) f(near, m), m = 0;
     }
@@ -282,7 +285,7 @@ struct StepKernel {
                                         std::uint32_t m, Terms& __restrict out) {
       for (std::uint32_t k = 0; k < m; ++k) {
         const std::uint32_t j = nb.j[k];
-        const Term t = law.template term<Wall>(o, j, nb.dx[k], nb.dy[k], nb.dz[k], nb.r2[k]);
+        const Term t = law.template term<Wall>(o, j, nb.dx[k], nb.dy[k], nb.dz[k], nb.r2(k));
         out.ax[k] = t.ax, out.ay[k] = t.ay, out.az[k] = t.az;
         out.ci[k] = law.vol[j] * t.c, out.cj[k] = o.vol * t.c;
       }
@@ -394,13 +397,12 @@ struct StepKernel {
 
   // Kernel weights W_ij and W_ij / rho_j of a chunk of pairs (SIMD lanes, see PairLaw::terms).
   [[gnu::noinline]] static void weights_loop(const Kernel<Shape> K, std::uint32_t m,
-                                             const std::uint32_t* __restrict j,
-                                             const double* __restrict r2,
+                                             const detail::Near& __restrict nb,
                                              const double* __restrict rho, double* __restrict w,
                                              double* __restrict w_rho) {
     for (std::uint32_t k = 0; k < m; ++k) {
-      w[k] = K.w(std::sqrt(r2[k]));
-      w_rho[k] = w[k] / rho[j[k]];
+      w[k] = K.w(std::sqrt(nb.r2(k)));
+      w_rho[k] = w[k] / rho[nb.j[k]];
     }
   }
 
@@ -433,7 +435,7 @@ struct StepKernel {
         double num_i = 0.0, den_i = 0.0;
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+                                weights_loop(K, m, nb, rho, w, w_rho);
                                 double nu = num_i, de = den_i;  // in registers
                                 for (std::uint32_t k = 0; k < m; ++k) {
                                   nu += w[k], de += w_rho[k];
@@ -443,7 +445,7 @@ struct StepKernel {
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+                                weights_loop(K, m, nb, rho, w, w_rho);
                                 for (std::uint32_t k = 0; k < m; ++k)
                                   num_i += w[k], den_i += w_rho[k];
                               });
@@ -453,7 +455,7 @@ struct StepKernel {
       for (std::uint32_t i = 0; i < nf; ++i) filtered[i] = num[i] / den[i];
       double wnum = 0.0, wden = 0.0;
       auto add = [&](const detail::Near& nb, std::uint32_t m) {
-        weights_loop(K, m, nb.j, nb.r2, rho, w, w_rho);
+        weights_loop(K, m, nb, rho, w, w_rho);
         for (std::uint32_t k = 0; k < m; ++k) wnum += w[k], wden += w_rho[k];
       };
       NeighbourRange fr[CellGrid::max_ranges], wr[CellGrid::max_ranges];
@@ -504,7 +506,7 @@ struct StepKernel {
     for (std::uint32_t k = 0; k < m; ++k) {
       const std::uint32_t j = nb.j[k];
       const double dx = nb.dx[k], dy = nb.dy[k], dz = nb.dz[k];
-      double f = law.K.grad_factor(std::sqrt(nb.r2[k]));
+      double f = law.K.grad_factor(std::sqrt(nb.r2(k)));
       if constexpr (Wall) {
         f *= law.wall_factor(j, dx, dy, dz) * law.vol[j];
       } else {

@@ -272,7 +272,6 @@ TEST(PairSelection, HandsOverTheListedPairsWithinTheSupportInListOrder) {
               ASSERT_EQ(nb.dx[q], dx);
               ASSERT_EQ(nb.dy[q], dy);
               ASSERT_EQ(nb.dz[q], dz);
-              ASSERT_EQ(nb.r2[q], r2);
               ++pairs;
             }
           });
