@@ -232,6 +232,9 @@ void Solver::load_state(std::istream& in) {
   // when the saved displacement says so.
   impl_->rebuild = rebuild != 0;
   impl_->keep_listed = rebuild == 0;
+  // which walls were live is not saved: all are, for the first step
+  impl_->wet_cells.clear();
+  impl_->all_walls_live = true;
 }
 
 long Solver::list_rebuilds() const {
@@ -252,7 +255,8 @@ std::size_t Solver::memory_bytes() const {
         &P.rho_half, &P.nx, &P.ny,   &P.nz,  &P.depth, &P.p,   &P.p_rho2,   &P.vol, &P.eta, &P.ax,
         &P.ay,       &P.az, &P.drho, &im.xb, &im.yb,   &im.zb, &im.scratch, &im.acc})
     add(*v);
-  add(P.kind), add(P.group), add(P.id), add(im.repels);
+  add(P.kind), add(P.group), add(P.id), add(im.repels), add(im.wall_cells), add(im.wet_cells),
+      add(im.live_walls);
   return bytes + fluid_grid_.bytes() + wall_grid_.bytes() + impl_->list.bytes();
 }
 

@@ -61,6 +61,14 @@ struct Solver::Impl {
   bool rebuild = true;         // the lists must be rebuilt before the next pass
   bool keep_listed = false;    // rebuild from xb (a loaded checkpoint) rather than the positions
   long rebuilds = 0;
+  // The boundary particles whose density can change until the next rebuild (live walls, see
+  // StepKernel::mark_live_walls), as index runs the threads share; every boundary particle is
+  // live in the first step after the solver is built or a checkpoint loaded.
+  std::vector<std::uint32_t> wall_cells;  // the cells holding boundary particles, in order
+  std::vector<std::uint8_t> wet_cells;    // per wall cell: bit 0 fluid within a cell at this
+                                          // build, bit 1 at the build before
+  std::vector<NeighbourList::Run> live_walls;
+  bool all_walls_live = true;
 };
 
 namespace detail {
@@ -177,6 +185,15 @@ inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F
     const auto [first, end] = balance.share(L, c, me, nt);
     for (std::uint32_t t = first; t < end; ++t) for_each_in_task(L, t, visit);
   }
+}
+
+// The equation of state (eq. 5) of particle i and the per-particle factors of the pair sums.
+inline void set_pressure(ParticleStore& P, const TaitEos& eos, std::size_t i) {
+  const double rho = P.rho[i];
+  const double p = eos.pressure(rho);
+  P.p[i] = p;
+  P.p_rho2[i] = p / (rho * rho);
+  P.vol[i] = P.mass / rho;
 }
 
 // Vectors of 4 and 2 doubles (GCC and Clang vector extensions): each operation acts lane by lane,
@@ -298,6 +315,23 @@ struct StepKernel {
     double m, alpha, c0, eta_b, d_r, l0, eps2;
   };
 
+  // Calls f(i) for the live boundary particles (Solver::Impl::live_walls; all of them while
+  // all_walls_live), shared among the threads of the enclosing parallel region, with the loop's
+  // closing barrier. A per-particle loop gives the same results on any partition.
+  template <class F>
+  static void for_each_live_wall(const Solver::Impl& im, std::size_t wall_begin, std::size_t n,
+                                 F&& f) {
+    if (im.all_walls_live) {
+#pragma omp for schedule(static)
+      for (std::size_t i = wall_begin; i < n; ++i) f(i);
+    } else {
+      const std::vector<NeighbourList::Run>& runs = im.live_walls;
+#pragma omp for schedule(static)
+      for (std::size_t r = 0; r < runs.size(); ++r)
+        for (std::size_t i = runs[r].begin; i < runs[r].end; ++i) f(i);
+    }
+  }
+
   static void run(Solver& s) {
     ParticleStore& P = s.store_;
     const SolverSettings& st = s.settings_;
@@ -319,21 +353,18 @@ struct StepKernel {
 
     // 2. Shepard density re-initialisation (eq. 18), fluid and boundary particles
     if (st.shepard_interval > 0 && s.steps_ > 0 && s.steps_ % st.shepard_interval == 0) {
-      shepard_pass(P, list, im.shepard_balance, s.fluid_grid_, wg, K, rho0, im.scratch, im.acc);
+      shepard_pass(P, im, s.fluid_grid_, wg, K, rho0, TaitEos(rho0, st.c0_m_s));
     }
     double t2 = omp_get_wtime();
     s.times_.shepard_s += t2 - t1;
 
-    // 3. equation of state (eq. 5) and per-particle factors of the pair sums
+    // 3. equation of state (eq. 5) and per-particle factors of the pair sums, of the fluid (the
+    // excluded fluid included, which keeps its last); a boundary particle's are set wherever its
+    // density changes (integrate, shepard_pass), and here in a step where every wall is live
     const TaitEos eos(rho0, st.c0_m_s);
+    const std::size_t eos_end = im.all_walls_live ? n : P.wall_begin;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double rho = P.rho[i];
-      const double p = eos.pressure(rho);
-      P.p[i] = p;
-      P.p_rho2[i] = p / (rho * rho);
-      P.vol[i] = P.mass / rho;
-    }
+    for (std::size_t i = 0; i < eos_end; ++i) detail::set_pressure(P, eos, i);
     double t3 = omp_get_wtime();
     s.times_.eos_s += t3 - t2;
 
@@ -345,7 +376,7 @@ struct StepKernel {
     if constexpr (Fx::rates) s.times_.rates_s += t4 - t3;  // compiled out without the pass
 
     // 5. continuity (15) and momentum (17)
-    forces_pass(P, list, im.forces_balance, law, K, st);
+    forces_pass(P, im, law, K, st);
     if (s.probe_requested_) {
       probe_pass(s, law, K);
       s.probe_requested_ = false;
@@ -410,9 +441,13 @@ struct StepKernel {
   // with fluid within a cell of theirs (over the cells: the filter smooths walls among themselves
   // too, which keeps the inner layers, out of the fluid's reach, in step with the outer ones that
   // carry the wall pressure).
-  static void shepard_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
-                           const CellGrid& fg, const CellGrid& wg, const Kernel<Shape>& K,
-                           double rho0, std::vector<double>& filtered, std::vector<double>& acc) {
+  static void shepard_pass(ParticleStore& P, Solver::Impl& im, const CellGrid& fg,
+                           const CellGrid& wg, const Kernel<Shape>& K, double rho0,
+                           const TaitEos& eos) {
+    const NeighbourList& L = im.list;
+    TaskBalance& balance = im.shepard_balance;
+    std::vector<double>& filtered = im.scratch;
+    std::vector<double>& acc = im.acc;
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
     const std::uint32_t wall_offset = static_cast<std::uint32_t>(P.wall_begin);
     const std::uint32_t n_cells = wg.cell_count();
@@ -479,13 +514,21 @@ struct StepKernel {
         }
       }
     }
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i >= nf && i < P.wall_begin) continue;  // fluid that left the domain
-      // a wall keeps its density at or above rho0 (docs/theory.md)
-      const double rho_new = i < nf ? filtered[i] : std::max(filtered[i], rho0);
-      P.rho_half[i] += rho_new - P.rho[i];
-      P.rho[i] = rho_new;
+#pragma omp parallel
+    {
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < nf; ++i) {
+        P.rho_half[i] += filtered[i] - P.rho[i];
+        P.rho[i] = filtered[i];
+      }
+      // a wall keeps its density at or above rho0 (docs/theory.md); the filter changes only live
+      // walls (those with fluid within a cell), and a wall's pressure follows its density
+      for_each_live_wall(im, P.wall_begin, n, [&](std::size_t i) {
+        const double rho_new = std::max(filtered[i], rho0);
+        P.rho_half[i] += rho_new - P.rho[i];
+        P.rho[i] = rho_new;
+        detail::set_pressure(P, eos, i);
+      });
     }
   }
 
@@ -617,8 +660,10 @@ struct StepKernel {
   // Continuity (eq. 15) of fluid and boundary particles and momentum (eq. 17) of the fluid, one
   // evaluation per pair: the fluid neighbour j receives the opposite acceleration and its own
   // continuity term; a boundary particle (dynamic boundary) receives its continuity term only.
-  static void forces_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
-                          const PairLaw& law, const Kernel<Shape>& K, const SolverSettings& st) {
+  static void forces_pass(ParticleStore& P, Solver::Impl& im, const PairLaw& law,
+                          const Kernel<Shape>& K, const SolverSettings& st) {
+    const NeighbourList& L = im.list;
+    TaskBalance& balance = im.forces_balance;
     const double gx = st.gravity_m_s2[0], gy = st.gravity_m_s2[1], gz = st.gravity_m_s2[2];
     const std::size_t n = P.size(), wall_begin = P.wall_begin;
     double* ax = P.ax.data();
@@ -631,8 +676,8 @@ struct StepKernel {
       balance.plan(L);
       detail::for_each_owned(L, balance,
                              [&](std::uint32_t i) { ax[i] = ay[i] = az[i] = cont[i] = 0.0; });
-#pragma omp for schedule(static)
-      for (std::size_t i = wall_begin; i < n; ++i) cont[i] = 0.0;
+      // only live walls are listed (the others' sums stay zero)
+      for_each_live_wall(im, wall_begin, n, [&](std::size_t i) { cont[i] = 0.0; });
       detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
         const typename PairLaw::Own o = law.own(i);
         double a[3] = {0.0, 0.0, 0.0};
@@ -669,8 +714,7 @@ struct StepKernel {
         ax[i] += gx, ay[i] += gy, az[i] += gz;
         cont[i] *= P.rho[i];
       });
-#pragma omp for schedule(static)
-      for (std::size_t i = wall_begin; i < n; ++i) cont[i] *= P.rho[i];
+      for_each_live_wall(im, wall_begin, n, [&](std::size_t i) { cont[i] *= P.rho[i]; });
     }
   }
 
@@ -711,6 +755,7 @@ struct StepKernel {
       std::copy_n(im.scratch.begin(), nf, v->begin());
     }
     im.list.build(im.xb, im.yb, im.zb, nf, P.wall_begin, s.fluid_grid_, s.wall_grid_, radius_m);
+    mark_live_walls(s);
     if (im.keep_listed) {
       // the saved run's lists restored: the displacement since they were built stays as saved,
       // so that the next rebuild falls on the step it fell on in the saved run
@@ -720,6 +765,45 @@ struct StepKernel {
     im.rebuild = false;
     im.max_move2 = 0.0;
     ++im.rebuilds;
+  }
+
+  // Marks the live walls for the lists just built: the boundary particles of the wall cells with
+  // fluid within a cell now, or at the build before. Only walls of the first kind are listed
+  // (the list radius is no larger than a cell) and filtered by Shepard; the second kind, no
+  // longer listed, settle in the first step after this build (their continuity sums are zero, so
+  // rho = rho_half). Every other wall is settled, and integrating it would leave it bitwise as it
+  // is: the passes skip it. On the flume scene most walls lie under the dry platform.
+  static void mark_live_walls(Solver& s) {
+    Solver::Impl& im = *s.impl_;
+    const CellGrid& fg = s.fluid_grid_;
+    const CellGrid& wg = s.wall_grid_;
+    if (im.wall_cells.empty()) {  // the walls never move: their cells are found once
+      for (std::uint32_t c = 0; c < wg.cell_count(); ++c)
+        if (wg.cell_begin(c) != wg.cell_end(c)) im.wall_cells.push_back(c);
+    }
+    const std::vector<std::uint32_t>& cells = im.wall_cells;
+    im.wet_cells.resize(cells.size(), 0);
+    std::uint8_t* wet = im.wet_cells.data();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      NeighbourRange fr[CellGrid::max_ranges];
+      const bool now = fg.neighbour_ranges(cells[k], fr) > 0;
+      wet[k] = static_cast<std::uint8_t>(((wet[k] & 1u) << 1) | (now ? 1u : 0u));
+    }
+    // the walls of each cell are contiguous, in cell order: runs of consecutive live cells,
+    // cut near a fixed length so that the threads' static shares of the runs are even
+    constexpr std::uint32_t run_length = 1024;
+    const auto offset = static_cast<std::uint32_t>(s.store_.wall_begin);
+    std::vector<NeighbourList::Run>& runs = im.live_walls;
+    runs.clear();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (wet[k] == 0) continue;
+      const std::uint32_t b = wg.cell_begin(cells[k]) + offset, e = wg.cell_end(cells[k]) + offset;
+      if (!runs.empty() && runs.back().end == b && runs.back().end - runs.back().begin < run_length)
+        runs.back().end = e;
+      else
+        runs.push_back({b, e});
+    }
   }
 
   // Boundary probes at the start-of-step time: force of the fluid on every particle of each
@@ -775,6 +859,7 @@ struct StepKernel {
     const double kick = 0.5 * (s.dt_s_ + dt);  // spacing of the half steps n-1/2 -> n+1/2
     const double half = 0.5 * dt;
     const double max_dev = st.max_density_deviation;
+    const TaitEos eos(rho0, st.c0_m_s);
     const Domain& dom = s.fluid_grid_.domain();
     const std::size_t wall_begin = P.wall_begin;
     const double* xb = s.impl_->xb.data();
@@ -805,9 +890,9 @@ struct StepKernel {
                         detail::finite_all(P.vx[i], P.vy[i], P.vz[i]) && healthy(P.rho[i]);
         if (!ok) bad = std::min<std::size_t>(bad, i);
       });
-      // boundary particles: only the density evolves (dynamic boundary, MODEL.md §3)
-#pragma omp for schedule(static)
-      for (std::size_t i = wall_begin; i < n; ++i) {
+      // boundary particles: only the density evolves (dynamic boundary, MODEL.md §3), and only
+      // that of live walls can; a wall's pressure follows its density
+      for_each_live_wall(im, wall_begin, n, [&](std::size_t i) {
         P.rho_half[i] += kick * P.drho[i];
         P.rho[i] = P.rho_half[i] + half * P.drho[i];
         if (P.rho[i] < rho0) {
@@ -816,8 +901,10 @@ struct StepKernel {
           P.rho[i] = rho0;
         }
         if (!healthy(P.rho[i])) bad = std::min(bad, i);
-      }
+        detail::set_pressure(P, eos, i);
+      });
     }
+    s.impl_->all_walls_live = false;
     s.dt_s_ = dt;
     s.time_s_ += dt;
     ++s.steps_;

@@ -141,6 +141,53 @@ TEST(Solver, ResumesBitForBitFromACheckpoint) {
   }
 }
 
+// The passes skip the boundary particles whose density cannot change (no fluid within a cell of
+// theirs at this list build or the one before). Loading a checkpoint makes every wall live for the
+// next step, so a run that saves and reloads its state before every step updates every wall in
+// every step: the two runs must agree bit for bit, walls included. The scene is the dam break
+// with its far end wall taken away and the domain ending there: the surge leaves the back wall,
+// runs the floor and falls off its end, where fluid is excluded beside walls it has just pressed.
+TEST(Solver, SkippingSettledWallsChangesNothing) {
+  const Case closed = small_dam_break();
+  Case c;
+  c.settings = closed.settings;
+  c.settings.domain.hi[0] = 0.2;
+  const sph::ParticleSet& all = closed.particles;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all.kind[i] == sph::Kind::fluid)
+      c.particles.add_fluid(all.x[i], all.y[i], all.z[i], all.rho[i]);
+    else if (all.x[i] < 0.2)
+      c.particles.add_boundary(all.x[i], all.y[i], all.z[i], all.group[i], all.rho[i], all.nx[i],
+                               all.ny[i], all.nz[i], all.depth[i]);
+  }
+  // and, long before the surge, one particle sliding off the floor's end alone: the walls it
+  // pressed have no fluid near them once it is gone, and must still settle
+  c.particles.add_fluid(0.185, 0.045, 0.005, c.settings.rho0_kg_m3);
+  c.particles.vx.back() = 1.0;
+  constexpr int kSteps = 2400;
+  sph::Solver skipping(c.settings, c.particles);
+  sph::Solver every(c.settings, c.particles);
+  for (int k = 0; k < kSteps; ++k) {
+    skipping.step();
+    std::stringstream state;
+    every.save_state(state);
+    every.load_state(state);
+    every.step();
+  }
+  ASSERT_GT(skipping.excluded_count(), 1u)
+      << "the surge must reach the floor's end by t = " << skipping.time();
+  const auto& a = skipping.particles();
+  const auto& b = every.particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]) << "particle " << i;
+    ASSERT_EQ(a.x[i], b.x[i]) << "particle " << i;
+    ASSERT_EQ(a.vx[i], b.vx[i]) << "particle " << i;
+    ASSERT_EQ(a.rho[i], b.rho[i]) << "particle " << i << (i >= a.wall_begin ? " (wall)" : "");
+    ASSERT_EQ(a.rho_half[i], b.rho_half[i]) << "particle " << i;
+  }
+}
+
 TEST(Solver, RefusesAForeignCheckpoint) {
   const Case c = small_dam_break();
   sph::Solver solver(c.settings, c.particles);
