@@ -72,6 +72,23 @@ std::vector<double> run_fields(const Case& c, int threads, int steps) {
   return out;
 }
 
+// Two stores hold the same particles in the same order, bit for bit: index, position, velocity
+// and both densities (boundary particles included).
+void expect_same_particles(const sph::ParticleStore& a, const sph::ParticleStore& b,
+                           const std::string& context) {
+  ASSERT_EQ(a.size(), b.size()) << context;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string at =
+        context + ", particle " + std::to_string(i) + (i >= a.wall_begin ? " (boundary)" : "");
+    ASSERT_EQ(a.id[i], b.id[i]) << at;
+    ASSERT_EQ(a.x[i], b.x[i]) << at;
+    ASSERT_EQ(a.vx[i], b.vx[i]) << at;
+    ASSERT_EQ(a.vz[i], b.vz[i]) << at;
+    ASSERT_EQ(a.rho[i], b.rho[i]) << at;
+    ASSERT_EQ(a.rho_half[i], b.rho_half[i]) << at;
+  }
+}
+
 }  // namespace
 
 TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
@@ -130,14 +147,8 @@ TEST(Solver, ResumesBitForBitFromACheckpoint) {
               std::vector<int>(std::lower_bound(rebuilt.begin(), rebuilt.end(), k), rebuilt.end()))
         << "resumed at step " << k;
     ASSERT_EQ(resumed.time(), straight.time()) << "resumed at step " << k;
-    const auto& b = resumed.particles();
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      ASSERT_EQ(a.id[i], b.id[i]) << "resumed at step " << k;
-      ASSERT_EQ(a.x[i], b.x[i]) << "resumed at step " << k;
-      ASSERT_EQ(a.vz[i], b.vz[i]) << "resumed at step " << k;
-      ASSERT_EQ(a.rho[i], b.rho[i]) << "resumed at step " << k;
-    }
+    expect_same_particles(a, resumed.particles(), "resumed at step " + std::to_string(k));
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 
@@ -176,16 +187,8 @@ TEST(Solver, SkippingSettledWallsChangesNothing) {
   }
   ASSERT_GT(skipping.excluded_count(), 1u)
       << "the surge must reach the floor's end by t = " << skipping.time();
-  const auto& a = skipping.particles();
-  const auto& b = every.particles();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.id[i], b.id[i]) << "particle " << i;
-    ASSERT_EQ(a.x[i], b.x[i]) << "particle " << i;
-    ASSERT_EQ(a.vx[i], b.vx[i]) << "particle " << i;
-    ASSERT_EQ(a.rho[i], b.rho[i]) << "particle " << i << (i >= a.wall_begin ? " (wall)" : "");
-    ASSERT_EQ(a.rho_half[i], b.rho_half[i]) << "particle " << i;
-  }
+  expect_same_particles(skipping.particles(), every.particles(),
+                        "after " + std::to_string(kSteps) + " steps");
 }
 
 TEST(Solver, RefusesAForeignCheckpoint) {
