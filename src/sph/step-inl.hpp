@@ -75,7 +75,7 @@ namespace detail {
 
 // The listed neighbours of one particle within the support, a chunk at a time: x_ij = x_i -
 // (x_j + image shift), 0 < |x_ij|^2 < support^2, in list order. The squared distance is not
-// stored: the compaction is bound by its stores, and the pair loops recompute it in their SIMD
+// stored (one store less per entry in the compaction): the pair loops recompute it in their SIMD
 // lanes with the same operations, so bitwise the same.
 struct Near {
   static constexpr std::uint32_t capacity = 128;
@@ -777,7 +777,8 @@ struct StepKernel {
     Solver::Impl& im = *s.impl_;
     const CellGrid& fg = s.fluid_grid_;
     const CellGrid& wg = s.wall_grid_;
-    if (im.wall_cells.empty()) {  // the walls never move: their cells are found once
+    // the walls never move: their cells are found once (a scene may have none)
+    if (im.wall_cells.empty() && s.store_.wall_begin < s.store_.size()) {
       for (std::uint32_t c = 0; c < wg.cell_count(); ++c)
         if (wg.cell_begin(c) != wg.cell_end(c)) im.wall_cells.push_back(c);
     }
