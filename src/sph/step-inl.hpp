@@ -423,6 +423,7 @@ struct StepKernel {
 
     // 7. leap-frog kick/drift (eqs. 20-21) with the health check
     integrate(s, dt);
+    im.all_walls_live = false;  // from the next step on, the live walls only
     s.times_.integrate_s += omp_get_wtime() - t5;
   }
 
@@ -450,7 +451,6 @@ struct StepKernel {
     std::vector<double>& acc = im.acc;
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
     const std::uint32_t wall_offset = static_cast<std::uint32_t>(P.wall_begin);
-    const std::uint32_t n_cells = wg.cell_count();
     const std::size_t n = P.size();
     filtered.resize(n);
     acc.resize(2 * std::size_t{nf});
@@ -494,17 +494,20 @@ struct StepKernel {
         for (std::uint32_t k = 0; k < m; ++k) wnum += w[k], wden += w_rho[k];
       };
       NeighbourRange fr[CellGrid::max_ranges], wr[CellGrid::max_ranges];
+      // the wall cells, and which have fluid within a cell, as the last list build found them
+      const std::vector<std::uint32_t>& cells = im.wall_cells;
+      const std::uint8_t* wet = im.wet_cells.data();
 #pragma omp for schedule(dynamic, 16)
-      for (std::uint32_t c = 0; c < n_cells; ++c) {
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        const std::uint32_t c = cells[k];
         const std::uint32_t wb = wg.cell_begin(c) + wall_offset, we = wg.cell_end(c) + wall_offset;
-        if (wb == we) continue;
-        const int nfr = fg.neighbour_ranges(c, fr);
-        if (nfr == 0) {
+        if ((wet[k] & 1u) == 0) {
           // no fluid within a cell, where a wall's density acts on nothing: it stays as it is
           // until fluid comes near (docs/theory.md)
           std::copy(P.rho.begin() + wb, P.rho.begin() + we, filtered.begin() + wb);
           continue;
         }
+        const int nfr = fg.neighbour_ranges(c, fr);
         const int nwr = wg.neighbour_ranges(c, wr, wall_offset);
         for (std::uint32_t i = wb; i < we; ++i) {
           wnum = wden = 0.0;  // itself comes with the wall ranges
@@ -905,7 +908,6 @@ struct StepKernel {
         detail::set_pressure(P, eos, i);
       });
     }
-    s.impl_->all_walls_live = false;
     s.dt_s_ = dt;
     s.time_s_ += dt;
     ++s.steps_;
