@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace pierflow::sph {
 
@@ -150,6 +152,15 @@ int fewest_per_colour(const AxisBlocks& a) {
   return *std::min_element(per.begin(), per.end());
 }
 
+// Whole cells between blocks b and o of an axis (-1 for the same block, 0 for neighbours), the
+// shorter way round on a periodic axis of the given number of cells.
+int cells_between(const AxisBlocks& a, int b, int o, int cells, bool periodic) {
+  if (b == o) return -1;
+  const int lo = std::min(b, o), hi = std::max(b, o);
+  const int gap = a.first[hi] - a.first[lo + 1];
+  return periodic ? std::min(gap, a.first[lo] + cells - a.first[hi + 1]) : gap;
+}
+
 // 2-cell blocks; on an axis of under 8 cells where some colour gets only one of them, 1-cell
 // blocks in 3 colours if that gives every colour more, so that the threads have tasks to share
 // in each colour of a small domain.
@@ -286,35 +297,109 @@ void NeighbourList::build_schedule(const CellGrid& g) {
       }
     }
   }
+
+  // What each task waits for: a pair of i reaches one cell beyond i's block, so two tasks can
+  // write the same particle only if their blocks lie closer than two cells on every axis (two
+  // blocks of one colour never do). Per axis, the blocks closer than that to each block:
+  std::array<std::vector<std::vector<int>>, 3> close;
+  for (int a = 0; a < 3; ++a) {
+    const int nb = static_cast<int>(ax[a].first.size()) - 1;
+    close[a].assign(nb, {});
+    for (int b = 0; b < nb; ++b)
+      for (int o = 0; o < nb; ++o)
+        if (cells_between(ax[a], b, o, n[a], dom.periodic[a]) < 2) close[a][b].push_back(o);
+  }
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> task_of(blocks_, none);
+  for (std::uint32_t t = 0; t < tasks(); ++t) task_of[task_block_[t]] = t;
+  wait_off_.assign(1, 0);
+  waits_.clear();
+  for (std::uint32_t t = 0; t < tasks(); ++t) {
+    const std::uint32_t b = task_block_[t];
+    const auto bx = static_cast<int>(b % nbx), by = static_cast<int>(b / nbx % nby),
+               bz = static_cast<int>(b / (nbx * nby));
+    for (int oz : close[2][bz])
+      for (int oy : close[1][by])
+        for (int ox : close[0][bx]) {
+          // tasks are numbered colour by colour: a close task numbered before t is of an
+          // earlier colour (none is a task of no block, numbered after every task)
+          const std::uint32_t u = task_of[ox + nbx * (oy + nby * oz)];
+          if (u < t) waits_.push_back(u);
+        }
+    wait_off_.push_back(static_cast<std::uint32_t>(waits_.size()));
+  }
 }
 
-void TaskBalance::plan(const NeighbourList& list) {
+void TaskBalance::plan(const NeighbourList& list, unsigned threads) {
   const std::uint32_t tasks = list.tasks();
   if (block_s_.size() != list.blocks()) block_s_.assign(list.blocks(), -1.0);
   took_.assign(tasks, -1.0);
+  if (finished_.size() != tasks) finished_.assign(tasks, 0);
+  ++run_;  // the tasks that finished in earlier runs are not finished in this one
   before_.resize(tasks + 1);
   before_[0] = 0.0;
   for (std::uint32_t t = 0; t < tasks; ++t) {
     const double known = block_s_[list.task_block(t)];
     const double work = static_cast<double>(list.task_work(t));
-    // never zero, so that every task falls in some thread's share
+    // never zero, so that every task weighs in some thread's load
     before_[t + 1] = before_[t] + std::max(known >= 0.0 ? known : work * s_per_work_, 1e-12);
+  }
+  // Colour by colour, each thread in turn takes the next tasks while its load (the estimates of
+  // what it took in this and the earlier colours) stays below the threads' mean after this colour
+  // by more than half the task; the last thread takes the rest. A colour of a few unequal tasks
+  // cannot be cut evenly, but the threads do not wait for one another between colours (only for
+  // the tasks close to theirs), so what one thread takes too much in one colour it takes less in
+  // the next.
+  threads_ = std::max(threads, 1u);
+  const std::size_t stride = threads_ + 1;
+  cut_.resize(list.colours() * stride);
+  load_.assign(threads_, 0.0);
+  for (std::size_t c = 0; c < list.colours(); ++c) {
+    const std::uint32_t tb = list.colour_first(c), te = list.colour_first(c + 1);
+    double total = before_[te] - before_[tb];
+    for (const double l : load_) total += l;
+    const double mean = total / threads_;
+    std::uint32_t* cut = cut_.data() + c * stride;
+    std::uint32_t t = tb;
+    cut[0] = tb;
+    for (unsigned k = 0; k + 1 < threads_; ++k) {
+      for (; t < te; ++t) {
+        const double e = before_[t + 1] - before_[t];
+        if (load_[k] + 0.5 * e >= mean) break;
+        load_[k] += e;
+      }
+      cut[k + 1] = t;
+    }
+    load_[threads_ - 1] += before_[te] - before_[t];
+    cut[threads_] = te;
   }
 }
 
-std::pair<std::uint32_t, std::uint32_t> TaskBalance::share(const NeighbourList& list, std::size_t c,
-                                                           unsigned me, unsigned nt) const {
-  const std::uint32_t tb = list.colour_first(c), te = list.colour_first(c + 1);
-  const double b0 = before_[tb], total = before_[te] - b0;
-  // thread k takes the tasks whose estimate before them lies in [k, k + 1) of the colour's / nt
-  auto owner = [&](std::uint32_t t) {
-    return std::min(static_cast<unsigned>((before_[t] - b0) / total * nt), nt - 1);
-  };
-  std::uint32_t first = tb;
-  while (first < te && owner(first) < me) ++first;
-  std::uint32_t end = first;
-  while (end < te && owner(end) == me) ++end;
-  return {first, end};
+std::pair<std::uint32_t, std::uint32_t> TaskBalance::share(std::size_t c, unsigned me) const {
+  const std::uint32_t* cut = cut_.data() + c * (threads_ + 1);
+  return {cut[me], cut[me + 1]};
+}
+
+bool TaskBalance::ready(const NeighbourList& list, std::uint32_t t) {
+  for (const std::uint32_t u : list.task_waits(t))
+    if (std::atomic_ref<std::uint32_t>(finished_[u]).load(std::memory_order_acquire) != run_)
+      return false;
+  return true;
+}
+
+void TaskBalance::wait_for(const NeighbourList& list, std::uint32_t t) {
+  // a wait is short (another thread is finishing a task next to this one): spin, and give the
+  // core away only when it is long, as on a machine running more threads than cores
+  for (long spins = 0; !ready(list, t);) {
+    if (spins < 200000)
+      ++spins;
+    else
+      std::this_thread::yield();
+  }
+}
+
+void TaskBalance::finish(std::uint32_t t) {
+  std::atomic_ref<std::uint32_t>(finished_[t]).store(run_, std::memory_order_release);
 }
 
 void TaskBalance::record(const NeighbourList& list) {
@@ -332,7 +417,9 @@ std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (fluid_off_.capacity() + index_.capacity() + count_.capacity() +
                                   task_off_.capacity() + colour_off_.capacity()) +
          sizeof(Run) * runs_.capacity() + sizeof(std::uint64_t) * task_work_.capacity() +
-         sizeof(std::uint32_t) * task_block_.capacity() + image_.capacity() + wrapped_.capacity();
+         sizeof(std::uint32_t) *
+             (task_block_.capacity() + wait_off_.capacity() + waits_.capacity()) +
+         image_.capacity() + wrapped_.capacity();
 }
 
 }  // namespace pierflow::sph

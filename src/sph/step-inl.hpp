@@ -19,10 +19,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <span>
 #include <utility>
+#include <vector>
 
 #include "pierflow/sph/kernels.hpp"
 #include "pierflow/sph/laws.hpp"
@@ -154,35 +156,51 @@ inline void for_each_in_task(const NeighbourList& L, std::uint32_t t, F& visit) 
 
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
 // of one colour shared among the threads by the pass's balance (neighbour_list.hpp, planned for
-// these lists), the colours one after the other; the balance learns what each task took. Must be
-// called by every thread of a parallel region.
+// these lists and the threads of this parallel region), colour by colour, each task once the close
+// tasks of earlier colours it waits for have finished (a thread first runs those of its share that
+// are ready, then the others as they become so); the balance learns what each task took. Must be
+// called by every thread of a parallel region, after a barrier that follows the plan; ends with a
+// barrier.
 template <class F>
 inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& visit) {
-  const auto nt = static_cast<unsigned>(omp_get_num_threads());
   const auto me = static_cast<unsigned>(omp_get_thread_num());
+  auto run = [&](std::uint32_t t) {
+    const double t0 = omp_get_wtime();
+    for_each_in_task(L, t, visit);
+    balance.took(t, omp_get_wtime() - t0);
+    balance.finish(t);
+  };
+  std::vector<std::uint32_t> later;  // tasks of the colour not ready when first reached
   for (std::size_t c = 0; c < L.colours(); ++c) {
-    const auto [first, end] = balance.share(L, c, me, nt);
+    const auto [first, end] = balance.share(c, me);
+    later.clear();
     for (std::uint32_t t = first; t < end; ++t) {
-      const double t0 = omp_get_wtime();
-      for_each_in_task(L, t, visit);
-      balance.took(t, omp_get_wtime() - t0);
+      if (balance.ready(L, t))
+        run(t);
+      else
+        later.push_back(t);
     }
-#pragma omp barrier
+    for (const std::uint32_t t : later) {
+      balance.wait_for(L, t);
+      run(t);
+    }
   }
+#pragma omp barrier
 #pragma omp single
   balance.record(L);
 }
 
 // Calls visit(i) for the active fluid particles of the tasks that the calling thread runs in the
-// balance's shares (planned for these lists), every colour, without waiting: a per-particle loop
-// that keeps each particle on the thread that works on it in the pair passes, and in that
-// thread's cache. A per-particle loop gives the same results on any partition.
+// balance's shares (planned for these lists and the threads of this parallel region), every
+// colour, without waiting: a per-particle loop that keeps each particle on the thread that works
+// on it in the pair passes, and in that thread's cache. A per-particle loop gives the same
+// results on any partition.
 template <class F>
 inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F&& visit) {
-  const auto nt = static_cast<unsigned>(omp_get_num_threads());
+  assert(static_cast<unsigned>(omp_get_num_threads()) == balance.threads());
   const auto me = static_cast<unsigned>(omp_get_thread_num());
   for (std::size_t c = 0; c < L.colours(); ++c) {
-    const auto [first, end] = balance.share(L, c, me, nt);
+    const auto [first, end] = balance.share(c, me);
     for (std::uint32_t t = first; t < end; ++t) for_each_in_task(L, t, visit);
   }
 }
@@ -461,7 +479,7 @@ struct StepKernel {
 #pragma omp parallel
     {
 #pragma omp single
-      balance.plan(L);
+      balance.plan(L, static_cast<unsigned>(omp_get_num_threads()));
 #pragma omp for schedule(static)
       for (std::uint32_t i = 0; i < nf; ++i) num[i] = w0, den[i] = w0 / P.rho[i];
       double w[detail::Near::capacity], w_rho[detail::Near::capacity];  // W_ij, W_ij / rho_j
@@ -613,7 +631,7 @@ struct StepKernel {
 #pragma omp parallel reduction(max : eta_max)
     {
 #pragma omp single
-      balance.plan(L);
+      balance.plan(L, static_cast<unsigned>(omp_get_num_threads()));
       detail::for_each_owned(
           L, balance, [&](std::uint32_t i) { std::fill_n(sym + 6 * std::size_t{i}, 6, 0.0); });
 #pragma omp barrier
@@ -676,7 +694,7 @@ struct StepKernel {
 #pragma omp parallel
     {
 #pragma omp single
-      balance.plan(L);
+      balance.plan(L, static_cast<unsigned>(omp_get_num_threads()));
       detail::for_each_owned(L, balance,
                              [&](std::uint32_t i) { ax[i] = ay[i] = az[i] = cont[i] = 0.0; });
       // only live walls are listed (the others' sums stay zero)

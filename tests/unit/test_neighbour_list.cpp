@@ -1,13 +1,16 @@
 // The half neighbour lists hold every pair within the radius exactly once, their colour
-// schedule never lets two tasks of one colour write the same particle, and the threads' shares
-// of a colour cover its tasks once, balanced by measured times (neighbour_list.hpp).
+// schedule never lets two tasks of one colour write the same particle and makes a task wait for
+// the earlier ones that write its particles, and the threads' shares of a colour cover its tasks
+// once, balanced by measured times (neighbour_list.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <random>
 #include <set>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -138,6 +141,40 @@ TEST_P(NeighbourListTest, HoldsEveryPairOnceAndColoursWriteDisjointParticles) {
   }
   for (std::size_t i = 0; i < s.nf; ++i) ASSERT_EQ(visits[i], 1) << "fluid particle " << i;
   EXPECT_GE(list.colours(), 2u);
+
+  // A task waits for every task of an earlier colour that writes a particle it writes too (so
+  // that each particle receives its terms colour by colour), and for no task of its own colour
+  // or a later one.
+  std::vector<std::vector<std::uint32_t>> writers(s.x.size());  // per particle, in task order
+  std::size_t shared = 0;
+  for (std::uint32_t t = 0; t < list.tasks(); ++t) {
+    auto claim = [&](std::size_t p) {
+      if (writers[p].empty() || writers[p].back() != t) writers[p].push_back(t);
+    };
+    for (const NeighbourList::Run& run : list.task_runs(t)) {
+      for (std::uint32_t i = run.begin; i < run.end; ++i) {
+        claim(i);
+        for (std::uint32_t k = list.fluid_first(i); k < list.fluid_end(i); ++k) claim(index[k]);
+      }
+    }
+  }
+  for (std::size_t p = 0; p < writers.size(); ++p) {
+    const std::vector<std::uint32_t>& w = writers[p];
+    shared += w.size() > 1;
+    for (std::size_t b = 1; b < w.size(); ++b) {
+      const std::span<const std::uint32_t> waits = list.task_waits(w[b]);
+      for (std::size_t a = 0; a < b; ++a)
+        ASSERT_NE(std::find(waits.begin(), waits.end(), w[a]), waits.end())
+            << "tasks " << w[a] << " and " << w[b] << " both write particle " << p
+            << ", and the later does not wait for the earlier";
+    }
+  }
+  EXPECT_GT(shared, 0u) << "no particle written by two tasks: the case tests nothing";
+  for (std::size_t colour = 0; colour < list.colours(); ++colour) {
+    for (std::uint32_t t = list.colour_first(colour); t < list.colour_first(colour + 1); ++t)
+      for (const std::uint32_t u : list.task_waits(t))
+        ASSERT_LT(u, list.colour_first(colour)) << "task " << t << " waits for task " << u;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -172,7 +209,8 @@ TEST(NeighbourList, SmallDomainsGiveEveryColourTasksToShare) {
 }
 
 // The balance hands every task of a colour to exactly one thread, in contiguous shares, and
-// cuts them by the seconds the tasks' blocks took in the pass's last run.
+// cuts them by the seconds the tasks' blocks took in the pass's last run, evening out the
+// threads' loads over the colours.
 TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
   Domain dom;
   dom.lo = {-0.1, 0.2, 0.0};
@@ -189,14 +227,16 @@ TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
     ASSERT_TRUE(blocks.insert(list.task_block(t)).second) << "two tasks of block " << t;
   }
 
-  auto check_cover = [&](const TaskBalance& balance) {
+  // planned for 1 to 4 threads, the shares cover each colour once, in thread order
+  auto check_cover = [&](TaskBalance& balance) {
     for (unsigned nt = 1; nt <= 4; ++nt) {
+      balance.plan(list, nt);
       for (std::size_t c = 0; c < list.colours(); ++c) {
         std::uint32_t next = list.colour_first(c);
         for (unsigned me = 0; me < nt; ++me) {
-          const auto [first, end] = balance.share(list, c, me, nt);
-          if (first == end) continue;
+          const auto [first, end] = balance.share(c, me);
           ASSERT_EQ(first, next) << "colour " << c << ", thread " << me << " of " << nt;
+          ASSERT_LE(first, end);
           next = end;
         }
         ASSERT_EQ(next, list.colour_first(c + 1)) << "colour " << c << ": a task left out";
@@ -204,11 +244,9 @@ TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
     }
   };
   TaskBalance balance;
-  balance.plan(list);  // nothing measured yet: by work
-  check_cover(balance);
+  check_cover(balance);  // nothing measured yet: by work
 
-  // One run in which the first task of every colour took a thousand times as long as any other:
-  // with 2 threads it is the first thread's whole share (by work it would get about half).
+  // One run in which the first task of every colour took a thousand times as long as any other.
   auto cost = [&](std::uint32_t t) {
     for (std::size_t c = 0; c < list.colours(); ++c)
       if (t == list.colour_first(c)) return 1000.0;
@@ -218,18 +256,22 @@ TEST(TaskBalance, SharesCoverEachColourOnceAndFollowTheMeasuredTimes) {
   balance.record(list);
   // Rebuilt from the same positions: the blocks keep their numbers and their times.
   list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
-  balance.plan(list);
   check_cover(balance);
-  int checked = 0;
+  balance.plan(list, 2);
+  // The first thread's share of the first colour is its long task alone (by work it would be
+  // about half the colour), and over all colours the two threads' measured loads differ by no
+  // more than one long task, although no colour of one long and a few short tasks cuts evenly.
+  ASSERT_GE(list.colour_first(1) - list.colour_first(0), 3u);
+  EXPECT_EQ(balance.share(0, 0), std::make_pair(list.colour_first(0), list.colour_first(0) + 1));
+  double load[2] = {0.0, 0.0};
   for (std::size_t c = 0; c < list.colours(); ++c) {
-    const std::uint32_t tb = list.colour_first(c), te = list.colour_first(c + 1);
-    if (te - tb < 3) continue;
-    ++checked;
-    const auto [first, end] = balance.share(list, c, 0, 2);
-    EXPECT_EQ(first, tb);
-    EXPECT_EQ(end, tb + 1) << "colour " << c << ": the first thread also took tasks up to " << end;
+    for (unsigned me = 0; me < 2; ++me) {
+      const auto [first, end] = balance.share(c, me);
+      for (std::uint32_t t = first; t < end; ++t) load[me] += cost(t);
+    }
   }
-  EXPECT_GT(checked, 0);
+  EXPECT_LE(std::abs(load[0] - load[1]), 1000.0) << load[0] << " against " << load[1];
+  EXPECT_GT(list.colours(), 2u);
 }
 
 // The passes' pair selection (detail::for_each_near, which compacts each chunk of list entries
