@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace pierflow::sph {
 
@@ -246,13 +247,25 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   const std::array<int, 3> n = g.cells();
   const Domain& dom = g.domain();
   // The axis with the fewest cells is not cut (blocks are columns along it): 4 colours rather
-  // than 8, so half the synchronisation points, with tasks enough for the threads.
+  // than 8, so half the synchronisation points, with tasks enough for the threads. In a domain
+  // so small that the columns would leave some colour fewer than 8 blocks, that axis is cut too
+  // when it gives every colour more: a colour's few unequal columns are not shared evenly, and
+  // where nearly every column lies close to every other (a periodic cube of 7 cells) the waits
+  // hold the threads together after each colour (docs/performance.md).
   int uncut = 2;
   for (int a = 1; a >= 0; --a)
     if (n[a] < n[uncut]) uncut = a;
   AxisBlocks ax[3];
   for (int a = 0; a < 3; ++a) {
     ax[a] = a == uncut ? AxisBlocks{{0, n[a]}, {0}, 1} : axis_blocks(n[a], dom.periodic[a]);
+  }
+  const auto fewest_blocks = [&ax] {
+    return fewest_per_colour(ax[0]) * fewest_per_colour(ax[1]) * fewest_per_colour(ax[2]);
+  };
+  if (const int columns = fewest_blocks(); columns < 8) {
+    AxisBlocks whole = std::move(ax[uncut]);
+    ax[uncut] = axis_blocks(n[uncut], dom.periodic[uncut]);
+    if (fewest_blocks() <= columns) ax[uncut] = std::move(whole);
   }
   const std::size_t nbx = ax[0].first.size() - 1, nby = ax[1].first.size() - 1;
   blocks_ = static_cast<std::uint32_t>(nbx * nby * (ax[2].first.size() - 1));

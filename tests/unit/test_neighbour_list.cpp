@@ -186,12 +186,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{{false, true, false}, {0.95, 0.505, 0.41}},    // 5
                       Case{{true, true, false}, {0.305, 0.605, 0.41}},    // 3 and 6
                       Case{{true, true, true}, {0.805, 0.405, 1.005}},    // 8, 4, 10
-                      Case{{true, true, true}, {0.505, 0.705, 0.305}}));  // 5, 7, 3
+                      Case{{true, true, true}, {0.505, 0.705, 0.305}},    // 5, 7, 3
+                      Case{{true, true, true}, {0.705, 0.705, 0.705}}));  // 7: every axis cut
 
 // A small domain still gives the threads tasks to share in every colour: a periodic cube of 7
 // cells a side (about 1e4 particles at the benchmark's spacing) is cut 1 cell wide in 3 colours
-// per cut axis, 6 blocks per cut axis (the last 2 cells wide), so every one of its 9 colours has
-// 4 columns; 2-cell columns would leave one per colour, and one thread working alone.
+// on every axis, 6 blocks per axis (the last 2 cells wide), so every one of its 27 colours has 8
+// blocks. 2-cell columns would leave one per colour, and one thread working alone; 1-cell
+// columns (the third axis uncut) 4 per colour.
 TEST(NeighbourList, SmallDomainsGiveEveryColourTasksToShare) {
   Domain dom;
   dom.lo = {0.0, 0.0, 0.0};
@@ -203,9 +205,9 @@ TEST(NeighbourList, SmallDomainsGiveEveryColourTasksToShare) {
   const Store s = sorted_store(dom, fg, wg, 2500, 0);
   NeighbourList list;
   list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
-  ASSERT_EQ(list.colours(), 9u);
+  ASSERT_EQ(list.colours(), 27u);
   for (std::size_t c = 0; c < list.colours(); ++c)
-    EXPECT_EQ(list.colour_first(c + 1) - list.colour_first(c), 4u) << "colour " << c;
+    EXPECT_EQ(list.colour_first(c + 1) - list.colour_first(c), 8u) << "colour " << c;
 }
 
 // The balance hands every task of a colour to exactly one thread, in contiguous shares, and
