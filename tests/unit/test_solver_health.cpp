@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -95,6 +96,31 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
   const Case c = small_dam_break();
   const auto one = run_fields(c, 1, 150);
   const auto two = run_fields(c, 2, 150);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "entry " << k;
+}
+
+// The same in a fully periodic cube of 7 cells a side, whose schedule cuts every axis into 1-cell
+// blocks (27 colours of 8, NeighbourList.SmallDomainsGiveEveryColourTasksToShare), with a
+// Taylor-Green vortex to stir it.
+TEST(Solver, BitwiseIdenticalForOneAndTwoThreadsInASmallPeriodicCube) {
+  Case c = small_dam_break();
+  sph::SolverSettings& s = c.settings;
+  const double len = 0.22, k = 2.0 * std::numbers::pi / len;
+  s.domain.lo = {0.0, 0.0, 0.0};
+  s.domain.hi = {len, len, len};
+  s.domain.periodic = {true, true, true};
+  s.gravity_m_s2 = {0.0, 0.0, 0.0};
+  c.particles = {};
+  scene::add_fluid_box(c.particles, {0, 0, 0}, {len, len, len}, s.dx_m,
+                       [&](double) { return s.rho0_kg_m3; });
+  for (std::size_t i = 0; i < c.particles.size(); ++i) {
+    const double x = k * c.particles.x[i], y = k * c.particles.y[i], z = k * c.particles.z[i];
+    c.particles.vx[i] = std::sin(x) * std::cos(y) * std::cos(z);
+    c.particles.vy[i] = -std::cos(x) * std::sin(y) * std::cos(z);
+  }
+  const auto one = run_fields(c, 1, 60);
+  const auto two = run_fields(c, 2, 60);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << "entry " << k;
 }
