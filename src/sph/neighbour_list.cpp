@@ -259,13 +259,11 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   for (int a = 0; a < 3; ++a) {
     ax[a] = a == uncut ? AxisBlocks{{0, n[a]}, {0}, 1} : axis_blocks(n[a], dom.periodic[a]);
   }
-  const auto fewest_blocks = [&ax] {
-    return fewest_per_colour(ax[0]) * fewest_per_colour(ax[1]) * fewest_per_colour(ax[2]);
-  };
-  if (const int columns = fewest_blocks(); columns < 8) {
-    AxisBlocks whole = std::move(ax[uncut]);
-    ax[uncut] = axis_blocks(n[uncut], dom.periodic[uncut]);
-    if (fewest_blocks() <= columns) ax[uncut] = std::move(whole);
+  // (the uncut axis is one block of one colour: cutting it multiplies the blocks of the fewest
+  // colour by the cut's fewest per colour)
+  if (fewest_per_colour(ax[0]) * fewest_per_colour(ax[1]) * fewest_per_colour(ax[2]) < 8) {
+    AxisBlocks cut = axis_blocks(n[uncut], dom.periodic[uncut]);
+    if (fewest_per_colour(cut) > 1) ax[uncut] = std::move(cut);
   }
   const std::size_t nbx = ax[0].first.size() - 1, nby = ax[1].first.size() - 1;
   blocks_ = static_cast<std::uint32_t>(nbx * nby * (ax[2].first.size() - 1));
