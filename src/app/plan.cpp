@@ -9,7 +9,7 @@ namespace pierflow::app {
 
 std::size_t solver_bytes_per_particle(const sph::ParticleStore& P) {
   std::size_t bytes = 0;
-  for (const std::vector<double>* v :
+  for (const sph::Field<double>* v :
        {&P.x,      &P.y,   &P.z,        &P.vx, &P.vy, &P.vz, &P.vhx,   &P.vhy,
         &P.vhz,    &P.rho, &P.rho_half, &P.nx, &P.ny, &P.nz, &P.depth, &P.p,
         &P.p_rho2, &P.vol, &P.eta,      &P.ax, &P.ay, &P.az, &P.drho}) {

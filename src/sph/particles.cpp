@@ -1,8 +1,36 @@
 #include "pierflow/sph/particles.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <new>
 
 namespace pierflow::sph {
+
+namespace detail {
+
+namespace {
+constexpr std::size_t kPage = 4096, kLine = 64;
+std::atomic<unsigned> next_stagger{0};
+}  // namespace
+
+// The block starts on a page; the field starts one cache line plus its stagger into it, the line
+// before holding the block's address. Successive allocations step 5 lines apart (mod 64 lines),
+// which visits all 64 line offsets of a page before repeating one.
+void* allocate_staggered(std::size_t bytes) {
+  const std::size_t lines = (5 * next_stagger.fetch_add(1, std::memory_order_relaxed)) % 64;
+  const std::size_t offset = kLine + lines * kLine;
+  auto* block =
+      static_cast<unsigned char*>(::operator new (bytes + offset, std::align_val_t{kPage}));
+  unsigned char* p = block + offset;
+  reinterpret_cast<void**>(p)[-1] = block;
+  return p;
+}
+
+void deallocate_staggered(void* p) noexcept {
+  if (p != nullptr) ::operator delete (static_cast<void**>(p)[-1], std::align_val_t{kPage});
+}
+
+}  // namespace detail
 
 std::size_t ParticleSet::count(Kind k) const {
   return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
@@ -44,18 +72,18 @@ void ParticleStore::resize(std::size_t n) {
 }
 
 namespace {
-template <class T, class S>
-void apply(std::vector<T>& v, std::span<const std::uint32_t> order, std::size_t first,
-           std::vector<S>& scratch) {
+template <class T>
+void apply(Field<T>& v, std::span<const std::uint32_t> order, std::size_t first,
+           Field<double>& scratch) {
   scratch.resize(order.size());
   T* base = v.data() + first;
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = static_cast<S>(base[order[k]]);
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = static_cast<double>(base[order[k]]);
   for (std::size_t k = 0; k < order.size(); ++k) base[k] = static_cast<T>(scratch[k]);
 }
 }  // namespace
 
 void ParticleStore::permute(std::span<const std::uint32_t> order, std::size_t first,
-                            std::vector<double>& scratch) {
+                            Field<double>& scratch) {
   for (auto* v :
        {&x, &y, &z, &vx, &vy, &vz, &vhx, &vhy, &vhz, &rho, &rho_half, &nx, &ny, &nz, &depth})
     apply(*v, order, first, scratch);

@@ -89,7 +89,7 @@ Solver::Solver(const SolverSettings& settings, const ParticleSet& initial)
   }
   // Wrap periodic coordinates; each rebuild of the neighbour lists wraps them again.
   const Domain& d = settings.domain;
-  std::vector<double>* pos[3] = {&store_.x, &store_.y, &store_.z};
+  Field<double>* pos[3] = {&store_.x, &store_.y, &store_.z};
   for (int a = 0; a < 3; ++a) {
     if (!d.periodic[a]) continue;
     const double len = d.length(a);
@@ -181,7 +181,7 @@ void Solver::save_state(std::ostream& out) const {
   const std::uint8_t rebuild = impl_->rebuild;
   write_raw(out, &rebuild, 1);
   write_raw(out, &impl_->max_move2, 1);
-  for (const std::vector<double>* v : {&impl_->xb, &impl_->yb, &impl_->zb})
+  for (const Field<double>* v : {&impl_->xb, &impl_->yb, &impl_->zb})
     write_raw(out, v->data(), store_.wall_begin);
   if (!out) throw std::runtime_error("could not write the checkpoint");
 }
@@ -211,8 +211,8 @@ void Solver::load_state(std::istream& in) {
   double max_move2;
   read_raw(in, &rebuild, 1);
   read_raw(in, &max_move2, 1);
-  std::vector<double> xb = impl_->xb, yb = impl_->yb, zb = impl_->zb;
-  for (std::vector<double>* v : {&xb, &yb, &zb}) read_raw(in, v->data(), store_.wall_begin);
+  Field<double> xb = impl_->xb, yb = impl_->yb, zb = impl_->zb;
+  for (Field<double>* v : {&xb, &yb, &zb}) read_raw(in, v->data(), store_.wall_begin);
   for (std::size_t i = loaded.wall_begin; i < loaded.size(); ++i) {
     if (loaded.kind[i] != Kind::boundary || loaded.x[i] != store_.x[i] ||
         loaded.y[i] != store_.y[i] || loaded.z[i] != store_.z[i])
@@ -250,7 +250,7 @@ std::size_t Solver::memory_bytes() const {
   auto add = [&](const auto& v) { bytes += v.capacity() * sizeof(v[0]); };
   const ParticleStore& P = store_;
   const Impl& im = *impl_;
-  for (const std::vector<double>* v :
+  for (const Field<double>* v :
        {&P.x,        &P.y,  &P.z,    &P.vx,  &P.vy,    &P.vz,  &P.vhx,      &P.vhy, &P.vhz, &P.rho,
         &P.rho_half, &P.nx, &P.ny,   &P.nz,  &P.depth, &P.p,   &P.p_rho2,   &P.vol, &P.eta, &P.ax,
         &P.ay,       &P.az, &P.drho, &im.xb, &im.yb,   &im.zb, &im.scratch, &im.acc})

@@ -51,13 +51,13 @@ using StepFn = void (*)(Solver&);
 
 struct Solver::Impl {
   StepFn step = nullptr;
-  std::vector<double> scratch;
-  std::vector<double> acc;    // per-fluid accumulators of the pair passes
+  Field<double> scratch;
+  Field<double> acc;          // per-fluid accumulators of the pair passes
   std::vector<float> repels;  // 1 for a boundary particle of a repulsive group (eq. 19), else 0
   NeighbourList list;
   TaskBalance shepard_balance, rates_balance, forces_balance;  // per pass: its costs differ
   // positions when the lists were built (boundary particles: their fixed positions), m
-  std::vector<double> xb, yb, zb;
+  Field<double> xb, yb, zb;
   double list_radius_m = 0.0;  // pairs listed: closer than support + skin, m
   double max_move2 = 0.0;      // largest squared displacement of a fluid particle since, m^2
   bool rebuild = true;         // the lists must be rebuilt before the next pass
@@ -465,8 +465,8 @@ struct StepKernel {
                            const TaitEos& eos) {
     const NeighbourList& L = im.list;
     TaskBalance& balance = im.shepard_balance;
-    std::vector<double>& filtered = im.scratch;
-    std::vector<double>& acc = im.acc;
+    Field<double>& filtered = im.scratch;
+    Field<double>& acc = im.acc;
     const std::uint32_t nf = static_cast<std::uint32_t>(P.fluid_count);
     const std::uint32_t wall_offset = static_cast<std::uint32_t>(P.wall_begin);
     const std::size_t n = P.size();
@@ -617,7 +617,7 @@ struct StepKernel {
   // mirrored velocity. Returns the largest effective viscosity (Pa s).
   static double rates_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
                            const PairLaw& pair, const Kernel<Shape>& K, const SolverSettings& st,
-                           std::vector<double>& acc) {
+                           Field<double>& acc) {
     const BinghamDruckerPrager law{st.eta_b_Pa_s, st.friction, st.cohesion_Pa, st.papanastasiou_m_s,
                                    st.eta_max_Pa_s};
     const SmagorinskyClosure closure{st.smagorinsky_cs * st.smagorinsky_cs * st.dx_m * st.dx_m};
@@ -749,7 +749,7 @@ struct StepKernel {
     const std::size_t nf = P.fluid_count;
     if (!im.keep_listed) {
       const Domain& dom = s.fluid_grid_.domain();
-      std::vector<double>* pos[3] = {&P.x, &P.y, &P.z};
+      Field<double>* pos[3] = {&P.x, &P.y, &P.z};
       for (int a = 0; a < 3; ++a) {
         if (!dom.periodic[a]) continue;
         const double lo = dom.lo[a], len = dom.length(a);
@@ -770,7 +770,7 @@ struct StepKernel {
                       std::span(im.zb).first(nf));
     const std::span<const std::uint32_t> order = s.fluid_grid_.order();
     P.permute(order, 0, im.scratch);
-    for (std::vector<double>* v : {&im.xb, &im.yb, &im.zb}) {
+    for (Field<double>* v : {&im.xb, &im.yb, &im.zb}) {
       im.scratch.resize(nf);
       for (std::size_t k = 0; k < nf; ++k) im.scratch[k] = (*v)[order[k]];
       std::copy_n(im.scratch.begin(), nf, v->begin());

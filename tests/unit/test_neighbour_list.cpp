@@ -290,7 +290,8 @@ TEST(PairSelection, HandsOverTheListedPairsWithinTheSupportInListOrder) {
   NeighbourList list;
   list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
   ParticleStore P;
-  P.x = s.x, P.y = s.y, P.z = s.z;
+  P.x.assign(s.x.begin(), s.x.end()), P.y.assign(s.y.begin(), s.y.end());
+  P.z.assign(s.z.begin(), s.z.end());
   P.fluid_count = s.nf, P.wall_begin = s.wall_begin;
   std::uint32_t longest = 0;
   std::size_t pairs = 0;

@@ -8,6 +8,34 @@
 
 namespace pierflow::sph {
 
+// Storage of one per-particle field. Each allocation starts at its own cache-line offset within
+// a page, a different one each time, so that element i of the store's fields falls in different
+// sets of the L1 cache. Plain allocations of arrays past about 128 KiB start all alike within
+// their first page (glibc maps them as whole pages), which puts element i of every field in one
+// set: a per-particle loop over more fields than the cache has ways (the kick-drift touches 18)
+// then misses on every access (docs/performance.md).
+namespace detail {
+void* allocate_staggered(std::size_t bytes);
+void deallocate_staggered(void* p) noexcept;
+}  // namespace detail
+
+template <class T>
+struct StaggeredAllocator {
+  using value_type = T;
+  StaggeredAllocator() = default;
+  template <class U>
+  StaggeredAllocator(const StaggeredAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(detail::allocate_staggered(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { detail::deallocate_staggered(p); }
+  template <class U>
+  bool operator==(const StaggeredAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <class T>
+using Field = std::vector<T, StaggeredAllocator<T>>;
+
 enum class Kind : std::uint8_t {
   fluid = 0,
   boundary = 1,  // dynamic boundary particle: fixed position and velocity (MODEL.md §3)
@@ -47,23 +75,23 @@ struct ParticleSet {
 // are recomputed every step.
 struct ParticleStore {
   // persistent
-  std::vector<double> x, y, z;        // position at t, m
-  std::vector<double> vx, vy, vz;     // velocity at t (synchronised by eq. 21), m/s
-  std::vector<double> vhx, vhy, vhz;  // velocity at t - dt/2 (leap-frog, eq. 20), m/s
-  std::vector<double> rho;            // density at t (synchronised), kg/m^3
-  std::vector<double> rho_half;       // density at t - dt/2, kg/m^3
-  std::vector<double> nx, ny, nz;     // wall normal of boundary particles, -
-  std::vector<double> depth;          // depth of boundary particles below the wall surface, m
-  std::vector<Kind> kind;
-  std::vector<std::uint16_t> group;
-  std::vector<std::uint32_t> id;  // index in the ParticleSet the run started from
+  Field<double> x, y, z;        // position at t, m
+  Field<double> vx, vy, vz;     // velocity at t (synchronised by eq. 21), m/s
+  Field<double> vhx, vhy, vhz;  // velocity at t - dt/2 (leap-frog, eq. 20), m/s
+  Field<double> rho;            // density at t (synchronised), kg/m^3
+  Field<double> rho_half;       // density at t - dt/2, kg/m^3
+  Field<double> nx, ny, nz;     // wall normal of boundary particles, -
+  Field<double> depth;          // depth of boundary particles below the wall surface, m
+  Field<Kind> kind;
+  Field<std::uint16_t> group;
+  Field<std::uint32_t> id;  // index in the ParticleSet the run started from
   // derived each step
-  std::vector<double> p;           // pressure, eq. 5, Pa
-  std::vector<double> p_rho2;      // p / rho^2 as eq. 17 uses it, Pa m^6/kg^2
-  std::vector<double> vol;         // m / rho, m^3
-  std::vector<double> eta;         // effective viscosity, eqs. 1 and 6, Pa s
-  std::vector<double> ax, ay, az;  // Dv/Dt, eq. 17, m/s^2
-  std::vector<double> drho;        // Drho/Dt, eq. 15, kg/m^3/s
+  Field<double> p;           // pressure, eq. 5, Pa
+  Field<double> p_rho2;      // p / rho^2 as eq. 17 uses it, Pa m^6/kg^2
+  Field<double> vol;         // m / rho, m^3
+  Field<double> eta;         // effective viscosity, eqs. 1 and 6, Pa s
+  Field<double> ax, ay, az;  // Dv/Dt, eq. 17, m/s^2
+  Field<double> drho;        // Drho/Dt, eq. 15, kg/m^3/s
 
   double mass = 0.0;            // kg, the same for every particle (lattice of spacing dx)
   std::size_t fluid_count = 0;  // active fluid particles are [0, fluid_count)
@@ -73,8 +101,7 @@ struct ParticleStore {
   void resize(std::size_t n);
   // Re-orders the persistent fields of the first order.size() particles, offset by `first`:
   // new[first + k] = old[first + order[k]]. `scratch` avoids re-allocation.
-  void permute(std::span<const std::uint32_t> order, std::size_t first,
-               std::vector<double>& scratch);
+  void permute(std::span<const std::uint32_t> order, std::size_t first, Field<double>& scratch);
   // Exchanges particles a and b in every persistent field and in the effective viscosity.
   void swap_particles(std::size_t a, std::size_t b);
 };
