@@ -6,20 +6,25 @@
 //
 // usage: bench_dam_break [--steps N] [--threads 1,2] [--effects SET[,SET...]]
 //                        [--kernel cubic-spline|wendland-c2] [--h-over-dx X] [--dp M] [--skin S]
-//                        [--box N]
+//                        [--box N] [--rounds R]
 // SET: newtonian, artificial-viscosity (the peer's physics), repulsion, bingham, closure,
 // bingham-closure, or all. --dp changes the spacing (default 0.0125 m, the peer's): the particle
 // count scales as dp^-3, for the scaling curve. --skin sets the Verlet skin (share of the
 // support). --box N replaces the tank by a fully periodic cube of N^3 fluid particles, no walls
 // and no gravity, set moving as a Taylor-Green vortex (1 m/s): the same composition at every
-// size, for the solver's scaling alone.
+// size, for the solver's scaling alone. --rounds R makes the solvers of all the thread counts at
+// once and runs them in turn, R rounds of steps / R steps each, and prints the speed-up of each
+// thread count over the first one round by round: adjacent in time, its rounds see the machine
+// at about one speed.
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -72,6 +77,65 @@ bool configure(const std::string& set, sph::SolverSettings& s, double dp) {
   return bingham || set == "closure";
 }
 
+// A solver at one thread count, warmed up by one step (the first touch of every array), with the
+// wall time of its timed steps, in total and per round.
+struct Timed {
+  int threads;
+  std::unique_ptr<sph::Solver> solver;
+  std::size_t bytes_start;
+  long rebuilds_start;
+  sph::PassTimes before;
+  double wall = 0.0;
+  std::vector<double> round_s;
+
+  Timed(int t, const sph::SolverSettings& s, const sph::ParticleSet& particles)
+      : threads(t), solver(std::make_unique<sph::Solver>(s, particles)) {
+    solver->step();
+    bytes_start = solver->memory_bytes();
+    rebuilds_start = solver->list_rebuilds();
+    before = solver->pass_times();
+  }
+
+  void advance(int steps) {
+    const double t0 = omp_get_wtime();
+    for (int k = 0; k < steps; ++k) solver->step();
+    round_s.push_back(omp_get_wtime() - t0);
+    wall += round_s.back();
+  }
+};
+
+std::string fmt_ratio(double r) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, " %.3f", r);
+  return buf;
+}
+
+void report(const Timed& run, std::size_t n, int steps) {
+  const sph::Solver& solver = *run.solver;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const sph::PassTimes& pt = solver.pass_times();
+  const sph::PassTimes& before = run.before;
+  const double total = pt.total() - before.total();
+  auto share = [&](double now, double then) { return 100.0 * (now - then) / total; };
+  const int t = run.threads;
+  std::printf(
+      "threads %d: %.3e particle-steps/s (%.2f s for %d steps, simulated %.4f s); "
+      "time share: sort+lists %.0f %%, shepard %.0f %%, eos %.0f %%, rates %.0f %%, "
+      "forces %.0f %%, integrate %.0f %%\n",
+      t, double(n) * steps / run.wall, run.wall, steps, solver.time(),
+      share(pt.sort_s, before.sort_s), share(pt.shepard_s, before.shepard_s),
+      share(pt.eos_s, before.eos_s), share(pt.rates_s, before.rates_s),
+      share(pt.forces_s, before.forces_s), share(pt.integrate_s, before.integrate_s));
+  std::printf(
+      "threads %d: memory %.0f bytes/particle after the first step, %.0f after the last "
+      "(store, grids, lists; peak resident %.0f bytes/particle%s); %.1f list entries per "
+      "particle, %ld list rebuilds in %d steps\n",
+      t, double(run.bytes_start) / n, double(solver.memory_bytes()) / n,
+      1024.0 * double(usage.ru_maxrss) / n, run.round_s.size() > 1 ? ", all solvers" : "",
+      double(solver.neighbour_entries()) / n, solver.list_rebuilds() - run.rebuilds_start, steps);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,7 +144,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets = {"newtonian"};
   sph::KernelKind kernel = sph::KernelKind::cubic_spline;
   double h_over_dx = 1.3, dp = 0.0125, skin = -1.0;
-  int box = 0;
+  int box = 0, rounds = 1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a], value = argv[a + 1];
     if (key == "--steps") {
@@ -101,10 +165,18 @@ int main(int argc, char** argv) {
       skin = std::atof(value.c_str());
     } else if (key == "--box") {
       box = std::atoi(value.c_str());
+    } else if (key == "--rounds") {
+      rounds = std::atoi(value.c_str());
     } else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
     }
+  }
+
+  if (steps < 1 || rounds < 1 || steps % rounds != 0 || threads.empty()) {
+    std::fprintf(stderr,
+                 "need --steps a multiple of --rounds (>= 1) and at least one thread count\n");
+    return 2;
   }
 
   const double g = 9.81, hw = 0.3;
@@ -149,37 +221,51 @@ int main(int argc, char** argv) {
         "effects %s, %d steps\n",
         box > 0 ? "periodic box" : "dam break", n, set_particles.count(sph::Kind::fluid), dp,
         std::string(sph::to_string(kernel)).c_str(), h_over_dx, set.c_str(), steps);
-    for (int t : threads) {
+    // One solver per thread count. With --rounds 1 each runs its steps in turn, made and freed
+    // one after the other; with more rounds all are made first and take turns, steps / rounds at
+    // a time, so that the machine's drift in speed (tens of percent within minutes on a shared
+    // host) falls on every thread count alike.
+    std::vector<Timed> runs;
+    runs.reserve(threads.size());
+    auto start = [&](int t) {
       omp_set_num_threads(t);
-      sph::Solver solver(s, set_particles);
-      solver.step();  // warm-up: first touch of every array
-      const std::size_t bytes_start = solver.memory_bytes();
-      const long rebuilds_start = solver.list_rebuilds();
-      const sph::PassTimes before = solver.pass_times();
-      const double t0 = omp_get_wtime();
-      for (int k = 0; k < steps; ++k) solver.step();
-      const double wall = omp_get_wtime() - t0;
-      rusage usage{};
-      getrusage(RUSAGE_SELF, &usage);
-      const sph::PassTimes& pt = solver.pass_times();
-      const double total = pt.total() - before.total();
-      auto share = [&](double now, double then) { return 100.0 * (now - then) / total; };
-      rate[{set, t}] = double(n) * steps / wall;
-      std::printf(
-          "threads %d: %.3e particle-steps/s (%.2f s for %d steps, simulated %.4f s); "
-          "time share: sort+lists %.0f %%, shepard %.0f %%, eos %.0f %%, rates %.0f %%, "
-          "forces %.0f %%, integrate %.0f %%\n",
-          t, rate[{set, t}], wall, steps, solver.time(), share(pt.sort_s, before.sort_s),
-          share(pt.shepard_s, before.shepard_s), share(pt.eos_s, before.eos_s),
-          share(pt.rates_s, before.rates_s), share(pt.forces_s, before.forces_s),
-          share(pt.integrate_s, before.integrate_s));
-      std::printf(
-          "threads %d: memory %.0f bytes/particle after the first step, %.0f after the last "
-          "(store, grids, lists; peak resident %.0f bytes/particle); %.1f list entries per "
-          "particle, %ld list rebuilds in %d steps\n",
-          t, double(bytes_start) / n, double(solver.memory_bytes()) / n,
-          1024.0 * double(usage.ru_maxrss) / n, double(solver.neighbour_entries()) / n,
-          solver.list_rebuilds() - rebuilds_start, steps);
+      runs.emplace_back(t, s, set_particles);
+    };
+    if (rounds > 1)
+      for (int t : threads) start(t);
+    for (int r = 0; r < rounds; ++r) {
+      for (std::size_t k = 0; k < threads.size(); ++k) {
+        if (rounds == 1) start(threads[k]);
+        Timed& run = runs[k];
+        omp_set_num_threads(run.threads);
+        run.advance(steps / rounds);
+        if (rounds == 1) {
+          report(run, n, steps);
+          run.solver.reset();
+        }
+      }
+    }
+    for (Timed& run : runs) {
+      if (rounds > 1) report(run, n, steps);
+      rate[{set, run.threads}] = double(n) * steps / run.wall;
+    }
+    if (rounds > 1) {
+      for (std::size_t k = 1; k < runs.size(); ++k) {
+        std::vector<double> ratio;
+        std::string each;
+        for (int r = 0; r < rounds; ++r) {
+          ratio.push_back(runs[0].round_s[r] / runs[k].round_s[r]);
+          each += fmt_ratio(ratio.back());
+        }
+        std::sort(ratio.begin(), ratio.end());
+        const std::size_t m = ratio.size() / 2;
+        const double median = ratio.size() % 2 ? ratio[m] : 0.5 * (ratio[m - 1] + ratio[m]);
+        std::printf(
+            "threads %d over threads %d, round by round (%d rounds of %d steps): median %.3f "
+            "(%.3f-%.3f);%s\n",
+            runs[k].threads, runs[0].threads, rounds, steps / rounds, median, ratio.front(),
+            ratio.back(), each.c_str());
+      }
     }
   }
   if (sets.size() > 1 && rate.count({"newtonian", threads.front()})) {
