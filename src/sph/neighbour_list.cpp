@@ -346,7 +346,6 @@ void TaskBalance::plan(const NeighbourList& list, unsigned threads) {
   if (block_s_.size() != list.blocks()) block_s_.assign(list.blocks(), -1.0);
   took_.assign(tasks, -1.0);
   if (finished_.size() != tasks) finished_.assign(tasks, 0);
-  if (claimed_.size() != tasks) claimed_.assign(tasks, 0);
   ++run_;  // the tasks that finished in earlier runs are not finished in this one
   before_.resize(tasks + 1);
   before_[0] = 0.0;
@@ -412,11 +411,6 @@ void TaskBalance::wait_for(const NeighbourList& list, std::uint32_t t) {
 
 void TaskBalance::finish(std::uint32_t t) {
   std::atomic_ref<std::uint32_t>(finished_[t]).store(run_, std::memory_order_release);
-}
-
-bool TaskBalance::claim(std::uint32_t t) {
-  return std::atomic_ref<std::uint32_t>(claimed_[t]).exchange(run_, std::memory_order_relaxed) !=
-         run_;
 }
 
 void TaskBalance::record(const NeighbourList& list) {

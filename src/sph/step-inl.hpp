@@ -158,11 +158,9 @@ inline void for_each_in_task(const NeighbourList& L, std::uint32_t t, F& visit) 
 // of one colour shared among the threads by the pass's balance (neighbour_list.hpp, planned for
 // these lists and the threads of this parallel region), colour by colour, each task once the close
 // tasks of earlier colours it waits for have finished (a thread first runs those of its share that
-// are ready, then the others as they become so). A thread done with its shares then takes the
-// unclaimed tasks of the others' shares of the last colour, from their ends (TaskBalance::claim).
-// Which thread runs a task changes no sum: the tasks of a colour write disjoint particles. The
-// balance learns what each task took. Must be called by every thread of a parallel region, after
-// a barrier that follows the plan; ends with a barrier.
+// are ready, then the others as they become so); the balance learns what each task took. Must be
+// called by every thread of a parallel region, after a barrier that follows the plan; ends with a
+// barrier.
 template <class F>
 inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& visit) {
   const auto me = static_cast<unsigned>(omp_get_thread_num());
@@ -172,29 +170,17 @@ inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& 
     balance.took(t, omp_get_wtime() - t0);
     balance.finish(t);
   };
-  const std::size_t last = L.colours() - 1;
   std::vector<std::uint32_t> later;  // tasks of the colour not ready when first reached
-  for (std::size_t c = 0; c <= last; ++c) {
+  for (std::size_t c = 0; c < L.colours(); ++c) {
     const auto [first, end] = balance.share(c, me);
-    // a task of the last colour runs on the thread that claims it
-    auto mine = [&](std::uint32_t t) { return c < last || balance.claim(t); };
     later.clear();
     for (std::uint32_t t = first; t < end; ++t) {
-      if (!balance.ready(L, t))
-        later.push_back(t);
-      else if (mine(t))
+      if (balance.ready(L, t))
         run(t);
+      else
+        later.push_back(t);
     }
     for (const std::uint32_t t : later) {
-      if (!mine(t)) continue;
-      balance.wait_for(L, t);
-      run(t);
-    }
-  }
-  for (unsigned k = 1; k < balance.threads(); ++k) {
-    const auto [first, end] = balance.share(last, (me + k) % balance.threads());
-    for (std::uint32_t t = end; t-- > first;) {
-      if (!balance.claim(t)) continue;
       balance.wait_for(L, t);
       run(t);
     }

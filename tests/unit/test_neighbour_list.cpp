@@ -11,7 +11,6 @@
 #include <random>
 #include <set>
 #include <span>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -337,35 +336,3 @@ TEST(PairSelection, HandsOverTheListedPairsWithinTheSupportInListOrder) {
 }
 
 }  // namespace
-
-// Each task is claimed by exactly one of the threads that race for it, once per run of the pass:
-// a task of the last colour that two threads both ran would add its pair terms twice.
-TEST(TaskBalance, EachTaskIsClaimedOnceInEachRunOfThePass) {
-  Domain dom;
-  dom.lo = {-0.1, 0.2, 0.0};
-  dom.hi = {0.85, 0.82, 0.41};
-  const double radius = 0.1;
-  CellGrid fg(dom, radius), wg(dom, radius);
-  const Store s = sorted_store(dom, fg, wg, 2500, 800);
-  NeighbourList list;
-  list.build(s.x, s.y, s.z, s.nf, s.wall_begin, fg, wg, radius);
-  ASSERT_GT(list.tasks(), 8u);
-  TaskBalance balance;
-  for (int run = 0; run < 3; ++run) {
-    balance.plan(list, 2);
-    std::vector<std::vector<std::uint32_t>> won(2);
-    // one thread forward, the other backward, as an owner and a thief go
-    std::thread back([&] {
-      for (std::uint32_t t = list.tasks(); t-- > 0;)
-        if (balance.claim(t)) won[1].push_back(t);
-    });
-    for (std::uint32_t t = 0; t < list.tasks(); ++t)
-      if (balance.claim(t)) won[0].push_back(t);
-    back.join();
-    std::vector<std::uint32_t> all = won[0];
-    all.insert(all.end(), won[1].begin(), won[1].end());
-    std::sort(all.begin(), all.end());
-    ASSERT_EQ(all.size(), list.tasks()) << "run " << run;
-    for (std::uint32_t t = 0; t < list.tasks(); ++t) ASSERT_EQ(all[t], t) << "run " << run;
-  }
-}

@@ -18,10 +18,9 @@
 // one colour write disjoint particles and run in parallel. A task of a later colour shares
 // particles only with the tasks of earlier colours whose columns lie within two cells of its own:
 // it waits for those (not for a whole colour), so that a thread that finished its share of a colour
-// goes on with the next, and one that finished all its shares takes the last colour's remaining
-// tasks from the end of another's share (TaskBalance::claim). Every particle therefore receives its
-// pair terms in one fixed order (colour, task, list order), whatever the number of threads: the
-// sums are bitwise independent of the thread count.
+// goes on with the next. Every particle therefore receives its pair terms in one fixed order
+// (colour, task, list order), whatever the number of threads: the sums are bitwise independent of
+// the thread count.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -116,7 +115,7 @@ class NeighbourList {
 // of the pair passes (docs/performance.md). The shares decide only which thread runs a task: the
 // tasks of one colour write disjoint particles, so the sums are bitwise the same for any shares.
 // The balance also keeps, for one run of the pass, which tasks have finished (NeighbourList::
-// task_waits), and which tasks of the last colour a thread has claimed (claim).
+// task_waits).
 class TaskBalance {
  public:
   // Before a pass: the estimates for the tasks of the lists, and the shares of the given number
@@ -133,12 +132,6 @@ class TaskBalance {
   void wait_for(const NeighbourList& list, std::uint32_t t);
   // Task t has finished in this run of the pass (called by the thread that ran it).
   void finish(std::uint32_t t);
-  // Takes task t of the last colour for the calling thread: true for the one thread that claims
-  // it first in this run of the pass. The tasks of the last colour wait for earlier ones but none
-  // waits for them, so a thread that has run its shares can take the last tasks of another's
-  // share, from its end, while that thread works forward: what the shares misjudged (a core
-  // slowed by the host, say) no longer leaves a thread idle at the end of the pass.
-  bool claim(std::uint32_t t);
   // After a pass: keeps what each block took (one thread).
   void record(const NeighbourList& list);
 
@@ -148,7 +141,6 @@ class TaskBalance {
   std::vector<double> before_;           // prefix sums of the tasks' estimates, tasks + 1
   double s_per_work_ = 1.0;              // seconds per unit of work in the last run
   std::vector<std::uint32_t> finished_;  // per task: the last run of the pass it finished in
-  std::vector<std::uint32_t> claimed_;   // per task: the last run of the pass it was claimed in
   std::uint32_t run_ = 0;                // this run of the pass, counted by plan()
   unsigned threads_ = 1;                 // the threads planned for
   std::vector<std::uint32_t> cut_;       // per colour: threads + 1 bounds of the shares
