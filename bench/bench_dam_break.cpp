@@ -104,12 +104,6 @@ struct Timed {
   }
 };
 
-std::string fmt_ratio(double r) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, " %.3f", r);
-  return buf;
-}
-
 void report(const Timed& run, std::size_t n, int steps) {
   const sph::Solver& solver = *run.solver;
   rusage usage{};
@@ -252,19 +246,18 @@ int main(int argc, char** argv) {
     if (rounds > 1) {
       for (std::size_t k = 1; k < runs.size(); ++k) {
         std::vector<double> ratio;
-        std::string each;
-        for (int r = 0; r < rounds; ++r) {
-          ratio.push_back(runs[0].round_s[r] / runs[k].round_s[r]);
-          each += fmt_ratio(ratio.back());
-        }
-        std::sort(ratio.begin(), ratio.end());
-        const std::size_t m = ratio.size() / 2;
-        const double median = ratio.size() % 2 ? ratio[m] : 0.5 * (ratio[m - 1] + ratio[m]);
+        for (int r = 0; r < rounds; ++r) ratio.push_back(runs[0].round_s[r] / runs[k].round_s[r]);
+        std::vector<double> sorted = ratio;
+        std::sort(sorted.begin(), sorted.end());
+        const std::size_t m = sorted.size() / 2;
+        const double median = sorted.size() % 2 ? sorted[m] : 0.5 * (sorted[m - 1] + sorted[m]);
         std::printf(
             "threads %d over threads %d, round by round (%d rounds of %d steps): median %.3f "
-            "(%.3f-%.3f);%s\n",
-            runs[k].threads, runs[0].threads, rounds, steps / rounds, median, ratio.front(),
-            ratio.back(), each.c_str());
+            "(%.3f-%.3f);",
+            runs[k].threads, runs[0].threads, rounds, steps / rounds, median, sorted.front(),
+            sorted.back());
+        for (const double q : ratio) std::printf(" %.3f", q);
+        std::printf("\n");
       }
     }
   }
