@@ -29,6 +29,11 @@ CellGrid::CellGrid(const Domain& domain, double min_cell_size_m) : domain_(domai
   }
   const std::size_t cells = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
   if (cells > 0xFFFFFFF0u) throw std::invalid_argument("too many cells for the domain");
+  // fastest the axis of fewest cells (the first of a tie), then the other two in order
+  const int fast = static_cast<int>(std::min_element(n_.begin(), n_.end()) - n_.begin());
+  axes_ = {fast, fast == 0 ? 1 : 0, fast == 2 ? 1 : 2};
+  std::uint32_t step = 1;
+  for (const int a : axes_) stride_[a] = step, step *= static_cast<std::uint32_t>(n_[a]);
   start_.assign(cells + 1, 0);
 }
 
@@ -41,10 +46,7 @@ int CellGrid::axis_cell(int axis, double v) const {
 }
 
 std::uint32_t CellGrid::cell_of(double px, double py, double pz) const {
-  return static_cast<std::uint32_t>(axis_cell(0, px)) +
-         static_cast<std::uint32_t>(n_[0]) *
-             (static_cast<std::uint32_t>(axis_cell(1, py)) +
-              static_cast<std::uint32_t>(n_[1]) * static_cast<std::uint32_t>(axis_cell(2, pz)));
+  return cell_index(axis_cell(0, px), axis_cell(1, py), axis_cell(2, pz));
 }
 
 void CellGrid::bin(std::span<const double> x, std::span<const double> y,
@@ -66,46 +68,45 @@ void CellGrid::bin(std::span<const double> x, std::span<const double> y,
 }
 
 int CellGrid::neighbour_ranges(std::uint32_t c, NeighbourRange* out, std::uint32_t offset) const {
-  const auto [cx, cy, cz] = cell_coords(c);
-  const int nx = n_[0], ny = n_[1], nz = n_[2];
-  const double lx = domain_.length(0), ly = domain_.length(1), lz = domain_.length(2);
+  const std::array<int, 3> q = cell_coords(c);
+  const int f = axes_[0], m = axes_[1], s = axes_[2];
   int count = 0;
-  auto push = [&](std::uint32_t first_cell, std::uint32_t last_cell, double sx, double sy,
-                  double sz) {
+  // the cells [first, last] of the row at the given shift (m) of the neighbour positions
+  auto push = [&](std::uint32_t first_cell, std::uint32_t last_cell, std::array<double, 3> sh) {
     const std::uint32_t b = start_[first_cell], e = start_[last_cell + 1];
-    if (b != e) out[count++] = {b + offset, e + offset, sx, sy, sz};
+    if (b != e) out[count++] = {b + offset, e + offset, sh[0], sh[1], sh[2]};
   };
-  for (int dz = -1; dz <= 1; ++dz) {
-    int kz = cz + dz;
-    double sz = 0.0;
-    if (kz < 0 || kz >= nz) {
-      if (!domain_.periodic[2]) continue;
-      sz = kz < 0 ? -lz : lz;
-      kz = (kz + nz) % nz;
-    }
-    for (int dy = -1; dy <= 1; ++dy) {
-      int ky = cy + dy;
-      double sy = 0.0;
-      if (ky < 0 || ky >= ny) {
-        if (!domain_.periodic[1]) continue;
-        sy = ky < 0 ? -ly : ly;
-        ky = (ky + ny) % ny;
-      }
+  // the neighbour coordinate on axis a at offset d and the shift across a periodic wrap; false
+  // past a non-periodic side
+  auto step = [&](int a, int d, int& k, double& shift) {
+    k = q[a] + d;
+    shift = 0.0;
+    if (k >= 0 && k < n_[a]) return true;
+    if (!domain_.periodic[a]) return false;
+    shift = k < 0 ? -domain_.length(a) : domain_.length(a);
+    k = (k + n_[a]) % n_[a];
+    return true;
+  };
+  const int qf = q[f], nf = n_[f];
+  for (int ds = -1; ds <= 1; ++ds) {
+    std::array<double, 3> sh{0.0, 0.0, 0.0};
+    int ks;
+    if (!step(s, ds, ks, sh[s])) continue;
+    for (int dm = -1; dm <= 1; ++dm) {
+      int km;
+      if (!step(m, dm, km, sh[m])) continue;
       const std::uint32_t row =
-          static_cast<std::uint32_t>(nx) * (ky + static_cast<std::uint32_t>(ny) * kz);
-      if (!domain_.periodic[0]) {
-        push(row + std::max(cx - 1, 0), row + std::min(cx + 1, nx - 1), 0.0, sy, sz);
-      } else if (cx >= 1 && cx <= nx - 2) {
-        push(row + cx - 1, row + cx + 1, 0.0, sy, sz);
+          static_cast<std::uint32_t>(km) * stride_[m] + static_cast<std::uint32_t>(ks) * stride_[s];
+      sh[f] = 0.0;
+      if (!domain_.periodic[f]) {
+        push(row + std::max(qf - 1, 0), row + std::min(qf + 1, nf - 1), sh);
+      } else if (qf >= 1 && qf <= nf - 2) {
+        push(row + qf - 1, row + qf + 1, sh);
       } else {
-        for (int dx = -1; dx <= 1; ++dx) {
-          int kx = cx + dx;
-          double sx = 0.0;
-          if (kx < 0 || kx >= nx) {
-            sx = kx < 0 ? -lx : lx;
-            kx = (kx + nx) % nx;
-          }
-          push(row + kx, row + kx, sx, sy, sz);
+        for (int df = -1; df <= 1; ++df) {
+          int kf;
+          step(f, df, kf, sh[f]);
+          push(row + static_cast<std::uint32_t>(kf), row + static_cast<std::uint32_t>(kf), sh);
         }
       }
     }

@@ -246,15 +246,15 @@ void NeighbourList::build(std::span<const double> x, std::span<const double> y,
 void NeighbourList::build_schedule(const CellGrid& g) {
   const std::array<int, 3> n = g.cells();
   const Domain& dom = g.domain();
-  // The axis with the fewest cells is not cut (blocks are columns along it): 4 colours rather
-  // than 8, so half the synchronisation points, with tasks enough for the threads. In a domain
-  // so small that the columns would leave some colour fewer than 8 blocks, that axis is cut too
-  // when it gives every colour more: a colour's few unequal columns are not shared evenly, and
-  // where nearly every column lies close to every other (a periodic cube of 7 cells) the waits
-  // hold the threads together after each colour (docs/performance.md).
-  int uncut = 2;
-  for (int a = 1; a >= 0; --a)
-    if (n[a] < n[uncut]) uncut = a;
+  // The axis with the fewest cells, along which the grid numbers its cells, is not cut (blocks
+  // are columns along it): 4 colours rather than 8, so half the synchronisation points, with
+  // tasks enough for the threads, and each cell row of a column is one run of consecutive
+  // particles. In a domain so small that the columns would leave some colour fewer than 8 blocks,
+  // that axis is cut too when it gives every colour more: a colour's few unequal columns are not
+  // shared evenly, and where nearly every column lies close to every other (a periodic cube of 7
+  // cells) the waits hold the threads together after each colour (docs/performance.md).
+  const std::array<int, 3>& axes = g.axes();
+  const int uncut = axes[0];
   AxisBlocks ax[3];
   for (int a = 0; a < 3; ++a) {
     ax[a] = a == uncut ? AxisBlocks{{0, n[a]}, {0}, 1} : axis_blocks(n[a], dom.periodic[a]);
@@ -282,12 +282,18 @@ void NeighbourList::build_schedule(const CellGrid& g) {
             for (std::size_t bx = 0; bx + 1 < ax[0].first.size(); ++bx) {
               if (ax[0].colour[bx] != kx) continue;
               const std::size_t before = runs_.size();
-              // cells sorted x fastest: each (y, z) row of the block is one run of indices
-              for (int cz = ax[2].first[bz]; cz < ax[2].first[bz + 1]; ++cz) {
-                for (int cy = ax[1].first[by]; cy < ax[1].first[by + 1]; ++cy) {
-                  const auto row = static_cast<std::uint32_t>(n[0] * (cy + n[1] * cz));
-                  const std::uint32_t b = g.cell_begin(row + ax[0].first[bx]);
-                  const std::uint32_t e = g.cell_end(row + ax[0].first[bx + 1] - 1);
+              // each row of the block along the grid's fastest axis is one run of indices
+              const std::size_t bk[3] = {bx, by, bz};
+              std::array<int, 3> lo, hi;
+              for (int a = 0; a < 3; ++a)
+                lo[a] = ax[a].first[bk[a]], hi[a] = ax[a].first[bk[a] + 1];
+              std::array<int, 3> q;
+              for (q[axes[2]] = lo[axes[2]]; q[axes[2]] < hi[axes[2]]; ++q[axes[2]]) {
+                for (q[axes[1]] = lo[axes[1]]; q[axes[1]] < hi[axes[1]]; ++q[axes[1]]) {
+                  q[axes[0]] = lo[axes[0]];
+                  const std::uint32_t b = g.cell_begin(g.cell_index(q[0], q[1], q[2]));
+                  q[axes[0]] = hi[axes[0]] - 1;
+                  const std::uint32_t e = g.cell_end(g.cell_index(q[0], q[1], q[2]));
                   if (b < e) runs_.push_back({b, e});
                 }
               }

@@ -16,7 +16,9 @@ namespace {
 
 struct Case {
   std::array<bool, 3> periodic;
-  bool outliers;  // particles outside the domain on non-periodic axes
+  bool outliers;       // particles outside the domain on non-periodic axes
+  double z_hi = 0.61;  // top of the domain: 0.61 m gives y the fewest cells, 0.45 m z
+  int fast_axis = 1;   // the axis the grid then numbers fastest
 };
 
 class CellGridTest : public ::testing::TestWithParam<Case> {};
@@ -30,10 +32,19 @@ TEST_P(CellGridTest, NeighboursEqualBruteForce) {
   const Case c = GetParam();
   Domain dom;
   dom.lo = {-0.1, 0.0, 0.2};
-  dom.hi = {0.5, 0.37, 0.61};
+  dom.hi = {0.5, 0.37, c.z_hi};
   dom.periodic = c.periodic;
   const double support = 0.071;
   CellGrid grid(dom, support);
+  // cells numbered along the axis of fewest cells fastest
+  ASSERT_EQ(grid.axes()[0], c.fast_axis);
+  for (std::uint32_t cidx = 0; cidx + 1 < grid.cell_count(); ++cidx) {
+    std::array<int, 3> q = grid.cell_coords(cidx);
+    ASSERT_EQ(grid.cell_index(q[0], q[1], q[2]), cidx);
+    if (q[c.fast_axis] + 1 == grid.cells()[c.fast_axis]) continue;
+    ++q[c.fast_axis];
+    ASSERT_EQ(grid.cell_coords(cidx + 1), q) << "cell " << cidx;
+  }
   std::mt19937 rng(42);
   const int n = 3000;
   std::vector<double> x(n), y(n), z(n);
@@ -88,7 +99,10 @@ INSTANTIATE_TEST_SUITE_P(
     Axes, CellGridTest,
     ::testing::Values(Case{{false, false, false}, false}, Case{{false, false, false}, true},
                       Case{{true, false, false}, true}, Case{{false, true, false}, false},
-                      Case{{true, true, false}, true}, Case{{true, true, true}, false}));
+                      Case{{true, true, false}, true}, Case{{true, true, true}, false},
+                      Case{{false, false, false}, true, 0.45, 2},
+                      Case{{true, false, true}, true, 0.45, 2},
+                      Case{{true, true, true}, false, 0.45, 2}));
 
 TEST(CellGrid, PeriodicAxisNeedsThreeCells) {
   Domain dom;

@@ -11,16 +11,16 @@
 //
 // Adding to the neighbour j from the thread that handles i would race, so the passes follow a
 // colour schedule (docs/theory.md §5): the fluid grid is cut into columns of 2 x 2 cells along
-// its shortest axis (1 cell wide across a short axis, so that a small domain still has columns
-// to share in every colour; in a domain too small for 8 columns in every colour, the shortest
-// axis is cut too, into blocks), and the columns are coloured so that two of one colour are at
-// least two cells apart. A pair reaches at most one cell out of the column of i, so the tasks of
-// one colour write disjoint particles and run in parallel. A task of a later colour shares
-// particles only with the tasks of earlier colours whose columns lie within two cells of its own:
-// it waits for those (not for a whole colour), so that a thread that finished its share of a colour
-// goes on with the next. Every particle therefore receives its pair terms in one fixed order
-// (colour, task, list order), whatever the number of threads: the sums are bitwise independent of
-// the thread count.
+// its shortest axis, the axis it numbers its cells along fastest (1 cell wide across a short axis,
+// so that a small domain still has columns to share in every colour; in a domain too small for 8
+// columns in every colour, the shortest axis is cut too, into blocks), and the columns are coloured
+// so that two of one colour are at least two cells apart. A pair reaches at most one cell out of
+// the column of i, so the tasks of one colour write disjoint particles and run in parallel. A task
+// of a later colour shares particles only with the tasks of earlier colours whose columns lie
+// within two cells of its own: it waits for those (not for a whole colour), so that a thread that
+// finished its share of a colour goes on with the next. Every particle therefore receives its pair
+// terms in one fixed order (colour, task, list order), whatever the number of threads: the sums are
+// bitwise independent of the thread count.
 #include <array>
 #include <cstddef>
 #include <cstdint>
