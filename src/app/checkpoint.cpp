@@ -19,7 +19,11 @@ using nlohmann::json;
 
 namespace {
 
-constexpr std::string_view kMagic = "pierflow run checkpoint 1\n";
+// The format's number goes up whenever a checkpoint of the format before cannot be continued bit
+// for bit. Format 2 stores the particles sorted by cells numbered along the axis of fewest cells
+// first (sph::CellGrid); format 1 stored them sorted by cells numbered x first.
+constexpr std::string_view kMagic = "pierflow run checkpoint 2\n";
+constexpr std::string_view kMagicFormat1 = "pierflow run checkpoint 1\n";
 
 // FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): detects a damaged file.
 std::uint64_t fnv1a(std::string_view bytes) {
@@ -139,6 +143,11 @@ RunCheckpoint read_checkpoint(const fs::path& file) {
     return InputError(fmt::format("{}: not a usable checkpoint: {}", file.string(), why));
   };
   const std::string_view all(bytes);
+  if (all.starts_with(kMagicFormat1)) {
+    throw corrupt(
+        "it was written by an older pierflow (checkpoint format 1), whose particle order this "
+        "build does not continue; start the run again");
+  }
   if (!all.starts_with(kMagic)) throw corrupt("it does not start with the checkpoint line");
   if (all.size() < kMagic.size() + 24) throw corrupt("truncated");
   const std::size_t body = all.size() - 8;

@@ -190,10 +190,17 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   // A damaged checkpoint: nothing of the run directory changes.
   ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 0);
   report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
-                            "pierflow run checkpoint 1\ngarbage that is not a checkpoint");
+                            "pierflow run checkpoint 2\ngarbage that is not a checkpoint");
   const std::string summary = report::read_file(scratch / "damaged" / "summary.json");
   EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("not a usable checkpoint"),
+            std::string::npos);
+  EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
+  // A checkpoint of the format before: refused as such, nothing changed.
+  report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
+                            "pierflow run checkpoint 1\nstate in the older particle order");
+  EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
+  EXPECT_NE(report::read_file(scratch / "stderr.txt").find("older pierflow (checkpoint format 1)"),
             std::string::npos);
   EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
   // --resume takes no site and no other override.
