@@ -15,11 +15,17 @@
 // size, for the solver's scaling alone. --rounds R makes the solvers of all the thread counts at
 // once and runs them in turn, R rounds of steps / R steps each, and prints the speed-up of each
 // thread count over the first one round by round: adjacent in time, its rounds see the machine
-// at about one speed.
+// at about one speed. Each round also times the machine's own ceiling: one loop of arithmetic
+// run alone and then on each of the threads at once (in L1, nothing shared), whose speed-up falls
+// below the thread count when the host runs the vCPUs on one physical core or takes cycles away,
+// and, before and after the rounds, how long a cache line takes from one thread to the other and
+// back (on which the speed-up of a small box depends).
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +34,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "pierflow/scene/lattice.hpp"
@@ -104,6 +111,59 @@ struct Timed {
   }
 };
 
+// Seconds for `threads` threads to run `reps` sweeps each of one loop of arithmetic on an array
+// of their own in L1: no memory traffic and nothing shared, so on cores of their own they take
+// the time of one thread.
+double arithmetic_s(int threads, long reps) {
+  omp_set_num_threads(threads);
+  const double t0 = omp_get_wtime();
+  double sum = 0.0;
+#pragma omp parallel reduction(+ : sum)
+  {
+    double a[256];
+    for (int i = 0; i < 256; ++i) a[i] = 1.0 + 1e-3 * i;
+    for (long r = 0; r < reps; ++r) {
+#pragma omp simd
+      for (int i = 0; i < 256; ++i) a[i] = 0.999999 * a[i] + 1e-6 * std::sqrt(a[i]);
+    }
+    for (const double v : a) sum += v;
+  }
+  const double seconds = omp_get_wtime() - t0;
+  if (!(sum > 0.0)) std::abort();  // uses the sums, so that the loops are not optimised away
+  return seconds;
+}
+
+// Nanoseconds for a cache line to pass from one thread to another and back (two threads spinning
+// on one atomic): how far apart the host placed the cores, which the small boxes' speed-up, whose
+// particles lie mostly within a cell of the other thread's, depends on (docs/performance.md).
+double round_trip_ns() {
+  alignas(64) std::atomic<long> ball{0};
+  constexpr long passes = 200000;
+  double seconds = 0.0;
+#pragma omp parallel num_threads(2)
+  {
+    const long me = omp_get_thread_num();
+    if (omp_get_num_threads() == 2) {
+      const double t0 = omp_get_wtime();
+      for (long k = 0; k < passes; ++k) {
+        // thread 0 holds the ball at even counts, thread 1 at odd ones
+        for (long spins = 0; ball.load(std::memory_order_acquire) != 2 * k + me; ++spins)
+          if (spins > 100000) std::this_thread::yield();
+        ball.store(2 * k + me + 1, std::memory_order_release);
+      }
+      if (me == 0) seconds = omp_get_wtime() - t0;
+    }
+  }
+  return 1e9 * seconds / passes;
+}
+
+// The median of values (not empty).
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
 void report(const Timed& run, std::size_t n, int steps) {
   const sph::Solver& solver = *run.solver;
   rusage usage{};
@@ -173,6 +233,16 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // a cube too big for the machine is refused rather than left to the out-of-memory killer
+  // (about 900 bytes per particle and solver at its peak: docs/performance.md, memory)
+  const double box_bytes = std::pow(double(box), 3) * 900.0 * (rounds > 1 ? threads.size() : 1);
+  const double ram = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (box_bytes > 0.8 * ram) {
+    std::fprintf(stderr, "--box %d: %.3g particles need about %.1f GiB, the machine has %.1f\n",
+                 box, std::pow(double(box), 3), box_bytes / 1073741824.0, ram / 1073741824.0);
+    return 2;
+  }
+
   const double g = 9.81, hw = 0.3;
   std::map<std::pair<std::string, int>, double> rate;  // particle-steps/s by set and threads
   for (const std::string& set : sets) {
@@ -227,7 +297,17 @@ int main(int argc, char** argv) {
     };
     if (rounds > 1)
       for (int t : threads) start(t);
+    const double trip_before = rounds > 1 ? round_trip_ns() : 0.0;
+    // the ceiling's sweeps: about 20 ms of arithmetic on one thread
+    long reps = 1000;
+    if (rounds > 1) reps = std::max(1L, std::lround(reps * 0.02 / arithmetic_s(1, reps)));
+    std::vector<std::vector<double>> ceiling(threads.size());  // per thread count and round
     for (int r = 0; r < rounds; ++r) {
+      if (rounds > 1) {
+        const double alone = arithmetic_s(threads[0], reps) / threads[0];
+        for (std::size_t k = 1; k < threads.size(); ++k)
+          ceiling[k].push_back(threads[k] * alone / arithmetic_s(threads[k], reps));
+      }
       for (std::size_t k = 0; k < threads.size(); ++k) {
         if (rounds == 1) start(threads[k]);
         Timed& run = runs[k];
@@ -247,16 +327,23 @@ int main(int argc, char** argv) {
       for (std::size_t k = 1; k < runs.size(); ++k) {
         std::vector<double> ratio;
         for (int r = 0; r < rounds; ++r) ratio.push_back(runs[0].round_s[r] / runs[k].round_s[r]);
-        std::vector<double> sorted = ratio;
-        std::sort(sorted.begin(), sorted.end());
-        const std::size_t m = sorted.size() / 2;
-        const double median = sorted.size() % 2 ? sorted[m] : 0.5 * (sorted[m - 1] + sorted[m]);
+        const auto [lo, hi] = std::minmax_element(ratio.begin(), ratio.end());
         std::printf(
             "threads %d over threads %d, round by round (%d rounds of %d steps): median %.3f "
             "(%.3f-%.3f);",
-            runs[k].threads, runs[0].threads, rounds, steps / rounds, median, sorted.front(),
-            sorted.back());
+            runs[k].threads, runs[0].threads, rounds, steps / rounds, median_of(ratio), *lo, *hi);
         for (const double q : ratio) std::printf(" %.3f", q);
+        std::printf("\n");
+        if (k == 1) {
+          std::printf(
+              "  a cache line from one thread to the other and back: %.0f ns before the rounds, "
+              "%.0f ns after\n",
+              trip_before, round_trip_ns());
+        }
+        const std::vector<double>& c = ceiling[k];
+        std::printf("  the machine's ceiling in those rounds (arithmetic alone): median %.3f;",
+                    median_of(c));
+        for (const double q : c) std::printf(" %.3f", q);
         std::printf("\n");
       }
     }
