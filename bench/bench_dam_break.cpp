@@ -6,25 +6,26 @@
 //
 // usage: bench_dam_break [--steps N] [--threads 1,2] [--effects SET[,SET...]]
 //                        [--kernel cubic-spline|wendland-c2] [--h-over-dx X] [--dp M] [--skin S]
-//                        [--box N] [--rounds R]
+//                        [--box N|NX,NY,NZ] [--rounds R]
 // SET: newtonian, artificial-viscosity (the peer's physics), repulsion, bingham, closure,
 // bingham-closure, or all. --dp changes the spacing (default 0.0125 m, the peer's): the particle
 // count scales as dp^-3, for the scaling curve. --skin sets the Verlet skin (share of the
-// support). --box N replaces the tank by a fully periodic cube of N^3 fluid particles, no walls
-// and no gravity, set moving as a Taylor-Green vortex (1 m/s): the same composition at every
-// size, for the solver's scaling alone. --rounds R makes the solvers of all the thread counts at
-// once and runs them in turn, R rounds of steps / R steps each, and prints the speed-up of each
-// thread count over the first one round by round: adjacent in time, its rounds see the machine
-// at about one speed. Each round also times the machine's own ceiling: one loop of arithmetic
-// run alone and then on each of the threads at once (in L1, nothing shared), whose speed-up falls
-// below the thread count when the host runs the vCPUs on one physical core or takes cycles away,
-// and, before and after the rounds, how long a cache line takes from one thread to the other and
-// back (on which the speed-up of a small box depends).
+// support). --box N replaces the tank by a fully periodic cube of N^3 fluid particles (NX,NY,NZ:
+// a box of NX x NY x NZ), no walls and no gravity, set moving as a Taylor-Green vortex (1 m/s):
+// the same composition at every size, for the solver's scaling alone. --rounds R makes the
+// solvers of all the thread counts at once and runs them in turn, R rounds of steps / R steps
+// each, and prints the speed-up of each thread count over the first one round by round: adjacent
+// in time, its rounds see the machine at about one speed. Each round also times the machine's own
+// ceiling: one loop of arithmetic run alone and then on each of the threads at once (in L1,
+// nothing shared), whose speed-up falls below the thread count when the host runs the vCPUs on
+// one physical core or takes cycles away; and, before and after the rounds, how long a cache line
+// takes from one thread to the other and back (on which the speed-up of a small box depends).
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -175,8 +176,8 @@ void report(const Timed& run, std::size_t n, int steps) {
   const int t = run.threads;
   std::printf(
       "threads %d: %.3e particle-steps/s (%.2f s for %d steps, simulated %.4f s); "
-      "time share: sort+lists %.0f %%, shepard %.0f %%, eos %.0f %%, rates %.0f %%, "
-      "forces %.0f %%, integrate %.0f %%\n",
+      "time share: sort+lists %.1f %%, shepard %.1f %%, eos %.1f %%, rates %.1f %%, "
+      "forces %.1f %%, integrate %.1f %%\n",
       t, double(n) * steps / run.wall, run.wall, steps, solver.time(),
       share(pt.sort_s, before.sort_s), share(pt.shepard_s, before.shepard_s),
       share(pt.eos_s, before.eos_s), share(pt.rates_s, before.rates_s),
@@ -198,7 +199,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets = {"newtonian"};
   sph::KernelKind kernel = sph::KernelKind::cubic_spline;
   double h_over_dx = 1.3, dp = 0.0125, skin = -1.0;
-  int box = 0, rounds = 1;
+  std::array<int, 3> box{0, 0, 0};  // particles per axis of the periodic box, 0 for the tank
+  int rounds = 1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a], value = argv[a + 1];
     if (key == "--steps") {
@@ -218,7 +220,12 @@ int main(int argc, char** argv) {
     } else if (key == "--skin") {
       skin = std::atof(value.c_str());
     } else if (key == "--box") {
-      box = std::atoi(value.c_str());
+      const std::vector<std::string> n = split(value);
+      if (n.size() != 1 && n.size() != 3) {
+        std::fprintf(stderr, "--box takes N or NX,NY,NZ\n");
+        return 2;
+      }
+      for (int a = 0; a < 3; ++a) box[a] = std::atoi(n[n.size() == 1 ? 0 : a].c_str());
     } else if (key == "--rounds") {
       rounds = std::atoi(value.c_str());
     } else {
@@ -235,11 +242,12 @@ int main(int argc, char** argv) {
 
   // a cube too big for the machine is refused rather than left to the out-of-memory killer
   // (about 900 bytes per particle and solver at its peak: docs/performance.md, memory)
-  const double box_bytes = std::pow(double(box), 3) * 900.0 * (rounds > 1 ? threads.size() : 1);
+  const double box_n = double(box[0]) * box[1] * box[2];
+  const double box_bytes = box_n * 900.0 * (rounds > 1 ? threads.size() : 1);
   const double ram = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   if (box_bytes > 0.8 * ram) {
-    std::fprintf(stderr, "--box %d: %.3g particles need about %.1f GiB, the machine has %.1f\n",
-                 box, std::pow(double(box), 3), box_bytes / 1073741824.0, ram / 1073741824.0);
+    std::fprintf(stderr, "--box: %.3g particles need about %.1f GiB, the machine has %.1f\n", box_n,
+                 box_bytes / 1073741824.0, ram / 1073741824.0);
     return 2;
   }
 
@@ -256,19 +264,21 @@ int main(int argc, char** argv) {
     }
     if (skin >= 0.0) s.neighbour_skin = skin;
     sph::ParticleSet set_particles;
-    if (box > 0) {
-      const double len = box * dp, k = 2.0 * std::numbers::pi / len;
+    if (box_n > 0) {
+      const std::array<double, 3> len{box[0] * dp, box[1] * dp, box[2] * dp};
+      std::array<double, 3> k;
+      for (int a = 0; a < 3; ++a) k[a] = 2.0 * std::numbers::pi / len[a];
       s.domain.lo = {0.0, 0.0, 0.0};
-      s.domain.hi = {len, len, len};
+      s.domain.hi = len;
       s.domain.periodic = {true, true, true};
       s.gravity_m_s2 = {0.0, 0.0, 0.0};
-      scene::add_fluid_box(set_particles, {0, 0, 0}, {len, len, len}, dp,
-                           [&](double) { return s.rho0_kg_m3; });
+      scene::add_fluid_box(set_particles, {0, 0, 0}, len, dp, [&](double) { return s.rho0_kg_m3; });
+      // divergence-free: kx vx_amplitude + ky vy_amplitude = 0
       for (std::size_t i = 0; i < set_particles.size(); ++i) {
-        const double x = k * set_particles.x[i], y = k * set_particles.y[i],
-                     z = k * set_particles.z[i];
+        const double x = k[0] * set_particles.x[i], y = k[1] * set_particles.y[i],
+                     z = k[2] * set_particles.z[i];
         set_particles.vx[i] = std::sin(x) * std::cos(y) * std::cos(z);
-        set_particles.vy[i] = -std::cos(x) * std::sin(y) * std::cos(z);
+        set_particles.vy[i] = -(k[0] / k[1]) * std::cos(x) * std::sin(y) * std::cos(z);
       }
     } else {
       s.domain.lo = {-4 * dp, -4 * dp, -4 * dp};
@@ -283,7 +293,7 @@ int main(int argc, char** argv) {
     std::printf(
         "%s: %zu particles (%zu fluid), dp = %.4f m, kernel %s, h/dx = %.2f, "
         "effects %s, %d steps\n",
-        box > 0 ? "periodic box" : "dam break", n, set_particles.count(sph::Kind::fluid), dp,
+        box_n > 0 ? "periodic box" : "dam break", n, set_particles.count(sph::Kind::fluid), dp,
         std::string(sph::to_string(kernel)).c_str(), h_over_dx, set.c_str(), steps);
     // One solver per thread count. With --rounds 1 each runs its steps in turn, made and freed
     // one after the other; with more rounds all are made first and take turns, steps / rounds at
