@@ -19,7 +19,7 @@
 // ceiling: one loop of arithmetic run alone and then on each of the threads at once (in L1,
 // nothing shared), whose speed-up falls below the thread count when the host runs the vCPUs on
 // one physical core or takes cycles away; and, before and after the rounds, how long a cache line
-// takes from one thread to the other and back (on which the speed-up of a small box depends).
+// takes from one thread to the other and back (how far apart the host placed the two).
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -135,8 +135,7 @@ double arithmetic_s(int threads, long reps) {
 }
 
 // Nanoseconds for a cache line to pass from one thread to another and back (two threads spinning
-// on one atomic): how far apart the host placed the cores, which the small boxes' speed-up, whose
-// particles lie mostly within a cell of the other thread's, depends on (docs/performance.md).
+// on one atomic): how far apart the host placed the cores (docs/performance.md, scaling).
 double round_trip_ns() {
   alignas(64) std::atomic<long> ball{0};
   constexpr long passes = 200000;
@@ -240,8 +239,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  // a cube too big for the machine is refused rather than left to the out-of-memory killer
-  // (about 900 bytes per particle and solver at its peak: docs/performance.md, memory)
+  // a box too big for the machine is refused rather than left to the out-of-memory killer (peak
+  // resident 650-900 bytes per particle and solver in the 1e5-1e6 boxes; 900 to be safe)
   const double box_n = double(box[0]) * box[1] * box[2];
   const double box_bytes = box_n * 900.0 * (rounds > 1 ? threads.size() : 1);
   const double ram = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
