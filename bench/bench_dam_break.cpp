@@ -225,6 +225,11 @@ int main(int argc, char** argv) {
         return 2;
       }
       for (int a = 0; a < 3; ++a) box[a] = std::atoi(n[n.size() == 1 ? 0 : a].c_str());
+      if (*std::min_element(box.begin(), box.end()) < 1) {
+        std::fprintf(stderr, "--box needs at least one particle along every axis, not %s\n",
+                     value.c_str());
+        return 2;
+      }
     } else if (key == "--rounds") {
       rounds = std::atoi(value.c_str());
     } else {
@@ -306,13 +311,15 @@ int main(int argc, char** argv) {
     };
     if (rounds > 1)
       for (int t : threads) start(t);
-    const double trip_before = rounds > 1 ? round_trip_ns() : 0.0;
+    // the speed-ups round by round, with the machine's ceiling and round trip beside them
+    const bool compare = rounds > 1 && threads.size() > 1;
+    const double trip_before = compare ? round_trip_ns() : 0.0;
     // the ceiling's sweeps: about 20 ms of arithmetic on one thread
     long reps = 1000;
-    if (rounds > 1) reps = std::max(1L, std::lround(reps * 0.02 / arithmetic_s(1, reps)));
+    if (compare) reps = std::max(1L, std::lround(reps * 0.02 / arithmetic_s(1, reps)));
     std::vector<std::vector<double>> ceiling(threads.size());  // per thread count and round
     for (int r = 0; r < rounds; ++r) {
-      if (rounds > 1) {
+      if (compare) {
         const double alone = arithmetic_s(threads[0], reps) / threads[0];
         for (std::size_t k = 1; k < threads.size(); ++k)
           ceiling[k].push_back(threads[k] * alone / arithmetic_s(threads[k], reps));
@@ -332,7 +339,7 @@ int main(int argc, char** argv) {
       if (rounds > 1) report(run, n, steps);
       rate[{set, run.threads}] = double(n) * steps / run.wall;
     }
-    if (rounds > 1) {
+    if (compare) {
       for (std::size_t k = 1; k < runs.size(); ++k) {
         std::vector<double> ratio;
         for (int r = 0; r < rounds; ++r) ratio.push_back(runs[0].round_s[r] / runs[k].round_s[r]);
