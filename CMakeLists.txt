@@ -13,6 +13,7 @@ option(PIERFLOW_NATIVE "Tune for the building machine (-march=native); off for a
 # AVX2 gives the pair loops four double lanes instead of SSE2's two. Without fused multiply-adds
 # (-mavx2 does not enable FMA) every operation rounds as in the SSE2 build, so the results are the
 # SSE2 build's to the bit (docs/performance.md). AUTO: on when the building machine has AVX2.
+# With it, prefetches for writing are PREFETCHW (-mprfchw; a no-op on processors without it).
 set(PIERFLOW_AVX2 AUTO CACHE STRING "Build for AVX2 without fused multiply-adds: ON, OFF or AUTO")
 set_property(CACHE PIERFLOW_AVX2 PROPERTY STRINGS AUTO ON OFF)
 if(PIERFLOW_AVX2 STREQUAL "AUTO")
@@ -45,7 +46,7 @@ find_package(fmt REQUIRED)
 
 add_library(pierflow_options INTERFACE)
 target_compile_options(pierflow_options INTERFACE -Wall -Wextra -Wpedantic
-  $<$<BOOL:${PIERFLOW_NATIVE}>:-march=native> $<$<BOOL:${PIERFLOW_USE_AVX2}>:-mavx2>)
+  $<$<BOOL:${PIERFLOW_NATIVE}>:-march=native> $<$<BOOL:${PIERFLOW_USE_AVX2}>:-mavx2 -mprfchw>)
 target_include_directories(pierflow_options INTERFACE ${PROJECT_SOURCE_DIR}/include)
 # Sanitizers (docs/stability.md): any report is an error that ends the process.
 if(PIERFLOW_SANITIZE OR PIERFLOW_FUZZ)

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstring>
 #include <span>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -190,18 +191,113 @@ inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& 
   balance.record(L);
 }
 
+// The calling thread's shares of the balance, task by task in the order for_each_owned visits
+// them, in pieces [begin, end) that each lie within one run and within one cache line of a field
+// of doubles (8 values).
+class OwnedLines {
+ public:
+  OwnedLines(const NeighbourList& L, const TaskBalance& balance, unsigned me)
+      : L_(L), balance_(balance), me_(me) {
+    if (L_.colours() == 0) return;
+    std::tie(t_, end_) = balance_.share(0, me_);
+    if (t_ < end_) enter_task();
+  }
+  bool next(std::uint32_t& begin, std::uint32_t& end) {
+    for (;;) {
+      if (r_ < runs_.size()) {
+        const std::uint32_t run_end = runs_[r_].end;
+        if (pos_ < run_end) {
+          begin = pos_;
+          end = std::min((pos_ | 7u) + 1u, run_end);
+          pos_ = end;
+          return true;
+        }
+        if (++r_ < runs_.size()) pos_ = runs_[r_].begin;
+        continue;
+      }
+      if (c_ >= L_.colours()) return false;
+      ++t_;
+      while (t_ >= end_) {
+        if (++c_ >= L_.colours()) return false;
+        std::tie(t_, end_) = balance_.share(c_, me_);
+      }
+      enter_task();
+    }
+  }
+
+ private:
+  void enter_task() {
+    runs_ = L_.task_runs(t_);
+    r_ = 0;
+    if (!runs_.empty()) pos_ = runs_[0].begin;
+  }
+  const NeighbourList& L_;
+  const TaskBalance& balance_;
+  unsigned me_;
+  std::size_t c_ = 0;
+  std::uint32_t t_ = 0, end_ = 0;
+  std::span<const NeighbourList::Run> runs_;
+  std::size_t r_ = 0;
+  std::uint32_t pos_ = 0;
+};
+
 // Calls visit(i) for the active fluid particles of the tasks that the calling thread runs in the
 // balance's shares (planned for these lists and the threads of this parallel region), every
 // colour, without waiting: a per-particle loop that keeps each particle on the thread that works
 // on it in the pair passes, and in that thread's cache. A per-particle loop gives the same
 // results on any partition.
-template <class F>
-inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F&& visit) {
+//
+// written: the fields the loop writes (indexed by particle). Some of their lines are held by the
+// other cores, which read those particles as neighbours in the last pair pass or added to their
+// sums, and a store to such a line waits for it to be handed over: on two cores a cache line's
+// round trip apart (some 350-400 ns), a loop over a thread's own particles ran at half its
+// single-thread speed per particle (docs/performance.md). The walk therefore asks for the lines
+// it will write a few lines ahead, with intent to write (PREFETCHW where the build has it, a read
+// prefetch otherwise), so that the hand-overs overlap. Prefetches change no result.
+template <std::size_t W = 0, class F>
+inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F&& visit,
+                           const std::array<double*, W>& written = {}) {
   assert(static_cast<unsigned>(omp_get_num_threads()) == balance.threads());
   const auto me = static_cast<unsigned>(omp_get_thread_num());
-  for (std::size_t c = 0; c < L.colours(); ++c) {
-    const auto [first, end] = balance.share(c, me);
-    for (std::uint32_t t = first; t < end; ++t) for_each_in_task(L, t, visit);
+  if constexpr (W == 0) {
+    for (std::size_t c = 0; c < L.colours(); ++c) {
+      const auto [first, end] = balance.share(c, me);
+      for (std::uint32_t t = first; t < end; ++t) for_each_in_task(L, t, visit);
+    }
+  } else if (balance.threads() == 1) {
+    for_each_owned(L, balance, visit);  // a single thread's lines are its own
+  } else {
+    constexpr int ahead = 4;  // lines
+    OwnedLines walk(L, balance, me), lead(L, balance, me);
+    std::uint32_t b, e;
+    auto claim = [&] {
+      if (lead.next(b, e))
+        for (const double* f : written) __builtin_prefetch(f + b, 1, 3);
+    };
+    for (int k = 0; k < ahead; ++k) claim();
+    std::uint32_t begin, end;
+    while (walk.next(begin, end)) {
+      claim();
+      for (std::uint32_t i = begin; i < end; ++i) visit(i);
+    }
+  }
+}
+
+// Calls visit(i) for i in [0, n), cut into one contiguous part per thread of the enclosing
+// parallel region, with the lines of the fields written claimed a few lines ahead as in
+// for_each_owned.
+template <std::size_t W, class F>
+inline void for_each_part(std::size_t n, F&& visit, const std::array<double*, W>& written) {
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  const auto me = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t first = n * me / threads, end = n * (me + 1) / threads;
+  constexpr std::size_t ahead = 4 * 8;  // values: 4 lines
+  for (std::size_t b = first; b < end;) {
+    const std::size_t e = std::min((b | 7u) + 1u, end);
+    if (threads > 1 && b + ahead < end)
+      for (const double* f : written) __builtin_prefetch(f + b + ahead, 1, 3);
+    for (std::size_t i = b; i < e; ++i) visit(i);
+    b = e;
   }
 }
 
@@ -381,8 +477,10 @@ struct StepKernel {
     // density changes (integrate, shepard_pass), and here in a step where every wall is live
     const TaitEos eos(rho0, st.c0_m_s);
     const std::size_t eos_end = im.all_walls_live ? n : P.wall_begin;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < eos_end; ++i) detail::set_pressure(P, eos, i);
+#pragma omp parallel
+    detail::for_each_part(
+        eos_end, [&](std::size_t i) { detail::set_pressure(P, eos, i); },
+        std::array<double*, 3>{P.p.data(), P.p_rho2.data(), P.vol.data()});
     double t3 = omp_get_wtime();
     s.times_.eos_s += t3 - t2;
 
@@ -695,8 +793,9 @@ struct StepKernel {
     {
 #pragma omp single
       balance.plan(L, static_cast<unsigned>(omp_get_num_threads()));
-      detail::for_each_owned(L, balance,
-                             [&](std::uint32_t i) { ax[i] = ay[i] = az[i] = cont[i] = 0.0; });
+      const std::array<double*, 4> sums{ax, ay, az, cont};
+      detail::for_each_owned(
+          L, balance, [&](std::uint32_t i) { ax[i] = ay[i] = az[i] = cont[i] = 0.0; }, sums);
       // only live walls are listed (the others' sums stay zero)
       for_each_live_wall(im, wall_begin, n, [&](std::size_t i) { cont[i] = 0.0; });
       detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
@@ -731,10 +830,13 @@ struct StepKernel {
         ax[i] += a[0], ay[i] += a[1], az[i] += a[2];
         cont[i] += cont_i;
       });
-      detail::for_each_owned(L, balance, [&](std::uint32_t i) {
-        ax[i] += gx, ay[i] += gy, az[i] += gz;
-        cont[i] *= P.rho[i];
-      });
+      detail::for_each_owned(
+          L, balance,
+          [&](std::uint32_t i) {
+            ax[i] += gx, ay[i] += gy, az[i] += gz;
+            cont[i] *= P.rho[i];
+          },
+          sums);
       for_each_live_wall(im, wall_begin, n, [&](std::size_t i) { cont[i] *= P.rho[i]; });
     }
   }
@@ -897,7 +999,10 @@ struct StepKernel {
 #pragma omp parallel reduction(min : bad) reduction(+ : left) reduction(max : move2)
     {
       // the fluid on the threads of the momentum pass just run (its shares)
-      detail::for_each_owned(im.list, im.forces_balance, [&](std::uint32_t i) {
+      const std::array<double*, 11> written{
+          P.rho_half.data(), P.rho.data(), P.vhx.data(), P.vhy.data(), P.vhz.data(), P.x.data(),
+          P.y.data(),        P.z.data(),   P.vx.data(),  P.vy.data(),  P.vz.data()};
+      auto kick_drift = [&](std::uint32_t i) {
         P.rho_half[i] += kick * P.drho[i];
         P.rho[i] = P.rho_half[i] + half * P.drho[i];
         P.vhx[i] += kick * P.ax[i], P.vhy[i] += kick * P.ay[i], P.vhz[i] += kick * P.az[i];
@@ -911,7 +1016,8 @@ struct StepKernel {
         const bool ok = detail::finite_all(P.x[i], P.y[i], P.z[i]) &&
                         detail::finite_all(P.vx[i], P.vy[i], P.vz[i]) && healthy(P.rho[i]);
         if (!ok) bad = std::min<std::size_t>(bad, i);
-      });
+      };
+      detail::for_each_owned(im.list, im.forces_balance, kick_drift, written);
       // boundary particles: only the density evolves (dynamic boundary, MODEL.md §3), and only
       // that of live walls can; a wall's pressure follows its density
       for_each_live_wall(im, wall_begin, n, [&](std::size_t i) {
