@@ -247,14 +247,14 @@ class OwnedLines {
 // on it in the pair passes, and in that thread's cache. A per-particle loop gives the same
 // results on any partition.
 //
-// written: the fields the loop writes (indexed by particle). Some of their lines are held by the
+// written: the fields the loop writes, Per values a particle. Some of their lines are held by the
 // other cores, which read those particles as neighbours in the last pair pass or added to their
 // sums, and a store to such a line waits for it to be handed over: on two cores a cache line's
 // round trip apart (some 350-400 ns), a loop over a thread's own particles ran at half its
 // single-thread speed per particle (docs/performance.md). The walk therefore asks for the lines
 // it will write a few lines ahead, with intent to write (PREFETCHW where the build has it, a read
 // prefetch otherwise), so that the hand-overs overlap. Prefetches change no result.
-template <std::size_t W = 0, class F>
+template <unsigned Per = 1, std::size_t W = 0, class F>
 inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F&& visit,
                            const std::array<double*, W>& written = {}) {
   assert(static_cast<unsigned>(omp_get_num_threads()) == balance.threads());
@@ -272,7 +272,8 @@ inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F
     std::uint32_t b, e;
     auto claim = [&] {
       if (lead.next(b, e))
-        for (const double* f : written) __builtin_prefetch(f + b, 1, 3);
+        for (const double* f : written)
+          for (unsigned k = 0; k < Per; ++k) __builtin_prefetch(f + Per * b + 8 * k, 1, 3);
     };
     for (int k = 0; k < ahead; ++k) claim();
     std::uint32_t begin, end;
@@ -730,8 +731,9 @@ struct StepKernel {
     {
 #pragma omp single
       balance.plan(L, static_cast<unsigned>(omp_get_num_threads()));
-      detail::for_each_owned(
-          L, balance, [&](std::uint32_t i) { std::fill_n(sym + 6 * std::size_t{i}, 6, 0.0); });
+      detail::for_each_owned<6>(
+          L, balance, [&](std::uint32_t i) { std::fill_n(sym + 6 * std::size_t{i}, 6, 0.0); },
+          std::array<double*, 1>{sym});
 #pragma omp barrier
       RatesTerms t;
       detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
@@ -757,7 +759,7 @@ struct StepKernel {
         for (int k = 0; k < 4; ++k) si[k] += l4[k];
         for (int k = 0; k < 2; ++k) si[4 + k] += l2[k];
       });
-      detail::for_each_owned(L, balance, [&](std::uint32_t i) {
+      auto viscosity = [&](std::uint32_t i) {
         const double* g = sym + 6 * std::size_t{i};
         // deviatoric strain rate e_dot (eqs. 3-4) and gamma_dot = sqrt(2 e_dot : e_dot) (eq. 2)
         const double tr3 = (g[0] + g[1] + g[2]) / 3.0;
@@ -771,7 +773,8 @@ struct StepKernel {
         if constexpr (Fx::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
         P.eta[i] = eta;
         eta_max = std::max(eta_max, eta);
-      });
+      };
+      detail::for_each_owned(L, balance, viscosity, std::array<double*, 1>{P.eta.data()});
     }
     return eta_max;
   }
