@@ -191,6 +191,10 @@ inline void for_each_coloured(const NeighbourList& L, TaskBalance& balance, F&& 
   balance.record(L);
 }
 
+// How far ahead of its stores a per-particle loop on several threads claims the lines it will
+// write (for_each_owned, for_each_part), in cache lines of 8 doubles.
+inline constexpr unsigned claim_ahead_lines = 4;
+
 // The calling thread's shares of the balance, task by task in the order for_each_owned visits
 // them, in pieces [begin, end) that each lie within one run and within one cache line of a field
 // of doubles (8 values).
@@ -267,7 +271,6 @@ inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F
   } else if (balance.threads() == 1) {
     for_each_owned(L, balance, visit);  // a single thread's lines are its own
   } else {
-    constexpr int ahead = 4;  // lines
     OwnedLines walk(L, balance, me), lead(L, balance, me);
     std::uint32_t b, e;
     auto claim = [&] {
@@ -275,7 +278,7 @@ inline void for_each_owned(const NeighbourList& L, const TaskBalance& balance, F
         for (const double* f : written)
           for (unsigned k = 0; k < Per; ++k) __builtin_prefetch(f + Per * b + 8 * k, 1, 3);
     };
-    for (int k = 0; k < ahead; ++k) claim();
+    for (unsigned k = 0; k < claim_ahead_lines; ++k) claim();
     std::uint32_t begin, end;
     while (walk.next(begin, end)) {
       claim();
@@ -292,10 +295,14 @@ inline void for_each_part(std::size_t n, F&& visit, const std::array<double*, W>
   const auto threads = static_cast<std::size_t>(omp_get_num_threads());
   const auto me = static_cast<std::size_t>(omp_get_thread_num());
   const std::size_t first = n * me / threads, end = n * (me + 1) / threads;
-  constexpr std::size_t ahead = 4 * 8;  // values: 4 lines
+  if (threads == 1) {
+    for (std::size_t i = first; i < end; ++i) visit(i);  // a single thread's lines are its own
+    return;
+  }
+  constexpr std::size_t ahead = 8 * claim_ahead_lines;  // values
   for (std::size_t b = first; b < end;) {
     const std::size_t e = std::min((b | 7u) + 1u, end);
-    if (threads > 1 && b + ahead < end)
+    if (b + ahead < end)
       for (const double* f : written) __builtin_prefetch(f + b + ahead, 1, 3);
     for (std::size_t i = b; i < e; ++i) visit(i);
     b = e;
