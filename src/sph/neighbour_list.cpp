@@ -252,7 +252,7 @@ void NeighbourList::build_schedule(const CellGrid& g) {
   // particles. In a domain so small that the columns would leave some colour fewer than 8 blocks,
   // that axis is cut too when it gives every colour more: a colour's few unequal columns are not
   // shared evenly, and where nearly every column lies close to every other (a periodic cube of 7
-  // cells) the waits hold the threads together after each colour (docs/performance.md).
+  // cells) the waits hold the threads together after each colour (docs/performance-log.md).
   const std::array<int, 3>& axes = g.axes();
   const int uncut = axes[0];
   AxisBlocks ax[3];
