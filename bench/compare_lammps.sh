@@ -9,6 +9,8 @@
 # Each round runs LAMMPS then pierflow; the medians over rounds are printed last.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# shellcheck source=bench/median.sh
+source bench/median.sh
 peer=${1:?usage: bench/compare_lammps.sh PEER_DIR [STEPS] [ROUNDS]}
 steps=${2:-1000}
 rounds=${3:-1}
@@ -27,7 +29,6 @@ for ((r = 1; r <= rounds; ++r)); do
   done
 done
 
-median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 echo
 echo "medians over $rounds round(s), $steps steps each:"
 for t in 1 2; do

@@ -12,6 +12,8 @@
 # Each round runs LAMMPS then pierflow; the medians over rounds are printed last.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# shellcheck source=bench/median.sh
+source bench/median.sh
 lmp=${1:?usage: bench/compare_lammps_box.sh LAMMPS_BIN [N] [STEPS] [ROUNDS]}
 n=${2:-22}
 steps=${3:-1000}
@@ -43,7 +45,6 @@ for ((r = 1; r <= rounds; ++r)); do
   done
 done
 
-median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 particles=$((n * n * n))
 echo
 echo "periodic box of $particles particles, medians over $rounds round(s) of $steps steps:"
