@@ -189,9 +189,18 @@ std::vector<CrossCheck> cross_checks(const PierAssessment& p, const RunRecord& r
 Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   Regime r;
   r.eta_Pa_s = eta;
-  if (!(f.h_m > 0.0) || !(f.v_m_s > 0.0)) {
+  if (!(f.v_m_s > 0.0)) {
     r.verdict = "none";
     r.note = "no flow at the pier: no regime";
+    return r;
+  }
+  if (!(f.h_m > 0.0)) {
+    r.verdict = "none";
+    r.note =
+        "no flow depth was measured upstream of the pier (no wet deposit-grid cell 0.5 D to 1.5 D "
+        "upstream of the impact face at the output nearest the peak): Re and Fr are not known, "
+        "and the rules that need Fr (blockage-low-froude, foundation-scour-strengthen and the "
+        "local-scour rules) are not applied";
     return r;
   }
   r.reynolds = empirical::reynolds(f.v_m_s, f.rho_kg_m3, f.h_m, eta);
@@ -229,6 +238,13 @@ Assessment assess_run(RunRecord run, const Settings& s) {
   if (run.piers.empty()) {
     throw RunDirError(
         fmt::format("{}: the scene has no pier: nothing to assess", run.dir.string()));
+  }
+  if (!(s.filter.cutoff_Hz < 0.5 * run.rate_Hz)) {
+    throw RunDirError(fmt::format(
+        "{}: a filter cut-off of {:g} Hz needs a series sampled above {:g} Hz; this one is "
+        "sampled at {:g} Hz (use --cutoff below {:g} Hz)",
+        run.series_file.string(), s.filter.cutoff_Hz, 2.0 * s.filter.cutoff_Hz, run.rate_Hz,
+        0.5 * run.rate_Hz));
   }
   a.wet_threshold_m =
       s.wet_particles_per_cell * run.dx_m * run.dx_m * run.dx_m / (run.cell_m * run.cell_m);
@@ -328,11 +344,13 @@ Assessment assess_run(RunRecord run, const Settings& s) {
     p.deposit.runup_m = std::max(0.0, p.deposit.runup_height_max_m - p.flow.h_m);
     p.deposit.runup_empirical_m =
         empirical::runup_empirical_m(p.flow.v_m_s, 0.5 * std::numbers::pi);
-    const double k1 = p.pier.shape == "rectangle" ? 1.1 : 1.0;
-    const double attack = std::remainder(p.pier.orientation_deg, 180.0) * std::numbers::pi / 180.0;
+    const double attack_deg = std::remainder(p.pier.orientation_deg, 180.0);
+    const double attack = attack_deg * std::numbers::pi / 180.0;
+    const double k1 = empirical::hec18_k1(p.pier.shape == "rectangle", attack_deg);
     const double k2 = empirical::hec18_k2(p.pier.length_m, p.pier.width_m, attack);
-    if (p.flow.h_m > 0.0 && p.regime.froude > 0.0) {
-      const double a_w = p.pier.width_m;
+    const double a_w = p.pier.width_m;
+    const bool regime_known = p.regime.verdict != "none";
+    if (regime_known) {
       p.scour_depth_m = empirical::hec18_scour_m(k1, k2, 1.1, a_w, p.flow.h_m, p.regime.froude);
       if (p.pier.shape != "rectangle" && std::abs(attack) < 1e-9) {
         p.scour_depth_m = std::min(p.scour_depth_m, (p.regime.froude <= 0.8 ? 2.4 : 3.0) * a_w);
@@ -346,7 +364,7 @@ Assessment assess_run(RunRecord run, const Settings& s) {
     RuleInputs& in = p.rule_inputs;
     in.debris_class = run.debris_class;
     in.reached = p.loads.reached;
-    in.froude = p.regime.froude;
+    if (regime_known) in.froude = p.regime.froude;
     in.reynolds = p.regime.reynolds;
     in.regime = p.regime.verdict;
     in.flow_depth_m = p.flow.h_m;
@@ -363,6 +381,9 @@ Assessment assess_run(RunRecord run, const Settings& s) {
     in.pier_shape = p.pier.shape;
     in.pier_orientation_deg = p.pier.orientation_deg;
     in.scour_depth_m = p.scour_depth_m;
+    in.scour_width_m = a_w;
+    in.scour_k1 = k1;
+    in.scour_k2 = k2;
     in.boulder_force_N = p.boulder_force_N;
     in.deck_clearance_m = run.deck_clearance_m;
     in.opening_width_m = run.opening_width_m;

@@ -171,8 +171,8 @@ json assessment_json(const Assessment& a) {
       {"deposit", deposit_json(p)},
       {"regime",
        {{"pier", p.pier.label},
-        {"Re", p.regime.reynolds},
-        {"Fr", p.regime.froude},
+        {"Re", in.froude ? json(p.regime.reynolds) : json(nullptr)},
+        {"Fr", in.froude ? json(*in.froude) : json(nullptr)},
         {"eta_Pa_s", p.regime.eta_Pa_s},
         {"Re_formula", "Re = v rho h / eta_b (MODEL.md eq. 24, length = flow depth h)"},
         {"verdict", p.regime.verdict},
@@ -186,7 +186,7 @@ json assessment_json(const Assessment& a) {
         {"required_clearance_m", required_clearance_m(in)},
         {"required_clearance_empirical_m", required_clearance_empirical_m(in)},
         {"freeboard_m", kFreeboard_m},
-        {"local_scour_m", p.scour_depth_m}}},
+        {"local_scour_m", in.froude ? json(p.scour_depth_m) : json(nullptr)}}},
       {"recommendations", recommendations},
   };
 }

@@ -29,18 +29,18 @@ std::vector<Rule> make_table() {
          return std::string("viscous debris piles up around the pier and can block the opening");
        },
        [](const RuleInputs& in) { return fmt::format("debris class {}", in.debris_class); }});
-  t.push_back({"blockage-low-froude", Topic::blockage, "Fr < 1 at the pier",
-               "ASSESSMENT.md §3 candidate; subcritical flow decelerates at the pier and deposits "
-               "(Liang et al. 2021: Fr falls and the deposit thickens as viscosity rises)",
-               1, [](const RuleInputs& in) { return in.reached && in.froude < kLowFroude; },
-               [](const RuleInputs&) {
-                 return std::string(
-                     "the flow arrives subcritical and tends to stop and deposit at the pier");
-               },
-               [](const RuleInputs& in) {
-                 return fmt::format("Froude number {:.3g} < {:g} at the pier", in.froude,
-                                    kLowFroude);
-               }});
+  t.push_back(
+      {"blockage-low-froude", Topic::blockage, "Fr < 1 at the pier",
+       "ASSESSMENT.md §3 candidate; subcritical flow decelerates at the pier and deposits "
+       "(Liang et al. 2021: Fr falls and the deposit thickens as viscosity rises)",
+       1, [](const RuleInputs& in) { return in.reached && in.froude && *in.froude < kLowFroude; },
+       [](const RuleInputs&) {
+         return std::string(
+             "the flow arrives subcritical and tends to stop and deposit at the pier");
+       },
+       [](const RuleInputs& in) {
+         return fmt::format("Froude number {:.3g} < {:g} at the pier", *in.froude, kLowFroude);
+       }});
   t.push_back(
       {"blockage-thick-deposit", Topic::blockage,
        "deposit depth at the pier >= 1.0 x approach flow depth",
@@ -147,8 +147,9 @@ std::vector<Rule> make_table() {
        "intensifies erosion at the foundation",
        0,
        [](const RuleInputs& in) {
-         return in.reached && in.debris_class == "low-viscous" && in.froude >= kLowFroude &&
-                in.regime != "laminar" && in.wake_formed && in.wake_closes_at_s.has_value();
+         return in.reached && in.debris_class == "low-viscous" && in.froude &&
+                *in.froude >= kLowFroude && in.regime != "laminar" && in.wake_formed &&
+                in.wake_closes_at_s.has_value();
        },
        [](const RuleInputs&) {
          return std::string(
@@ -158,19 +159,21 @@ std::vector<Rule> make_table() {
        [](const RuleInputs& in) {
          return fmt::format(
              "low-viscous flow, Fr {:.3g}, Re {:.3g} ({}), vacuum zone closes at t = {:.3g} s",
-             in.froude, in.reynolds, in.regime, *in.wake_closes_at_s);
+             *in.froude, in.reynolds, in.regime, *in.wake_closes_at_s);
        }});
   auto because_scour = [](const RuleInputs& in) {
     return fmt::format(
-        "HEC-18 (CSU) local pier scour {:.3g} m from pier width {:.3g} m, flow depth {:.3g} m, "
-        "Fr {:.3g} (a clear-water baseline: debris flows are not in its data)",
-        in.scour_depth_m, in.pier_width_m, in.flow_depth_m, in.froude);
+        "HEC-18 (CSU) local pier scour {:.3g} m from pier width a = {:.3g} m, K1 = {:.3g}, "
+        "K2 = {:.3g}, flow depth {:.3g} m, Fr {:.3g} (a clear-water baseline: debris flows are "
+        "not in its data)",
+        in.scour_depth_m, in.scour_width_m, in.scour_k1, in.scour_k2, in.flow_depth_m, *in.froude);
   };
   t.push_back(
       {"foundation-too-shallow", Topic::foundation, "founding depth < HEC-18 local scour",
        "HEC-18 CSU pier-scour equation (Arneson et al. 2012)", 0,
        [](const RuleInputs& in) {
-         return in.reached && in.foundation_depth_m && *in.foundation_depth_m < in.scour_depth_m;
+         return in.reached && in.froude && in.foundation_depth_m &&
+                *in.foundation_depth_m < in.scour_depth_m;
        },
        [](const RuleInputs& in) {
          return fmt::format(
@@ -183,7 +186,8 @@ std::vector<Rule> make_table() {
       {"foundation-depth-check", Topic::foundation, "founding depth >= HEC-18 local scour",
        "HEC-18 CSU pier-scour equation (Arneson et al. 2012)", 0,
        [](const RuleInputs& in) {
-         return in.reached && in.foundation_depth_m && *in.foundation_depth_m >= in.scour_depth_m;
+         return in.reached && in.froude && in.foundation_depth_m &&
+                *in.foundation_depth_m >= in.scour_depth_m;
        },
        [](const RuleInputs& in) {
          return fmt::format(
@@ -195,7 +199,7 @@ std::vector<Rule> make_table() {
   t.push_back(
       {"foundation-depth-unknown", Topic::foundation, "no founding depth given for the site",
        "HEC-18 CSU pier-scour equation (Arneson et al. 2012)", 0,
-       [](const RuleInputs& in) { return in.reached && !in.foundation_depth_m; },
+       [](const RuleInputs& in) { return in.reached && in.froude && !in.foundation_depth_m; },
        [](const RuleInputs& in) {
          return fmt::format(
              "found the pier below general scour plus local scour (at least {:.3g} m below the "
@@ -203,6 +207,26 @@ std::vector<Rule> make_table() {
              in.scour_depth_m);
        },
        because_scour});
+  t.push_back(
+      {"foundation-scour-unknown", Topic::foundation,
+       "no flow depth measured upstream of the pier, so no HEC-18 local scour",
+       "HEC-18 CSU pier-scour equation (Arneson et al. 2012) needs the approach depth and Fr", 0,
+       [](const RuleInputs& in) { return in.reached && !in.froude; },
+       [](const RuleInputs& in) {
+         std::string founding = in.foundation_depth_m ? fmt::format("the founding depth {:.3g} m",
+                                                                    *in.foundation_depth_m)
+                                                      : std::string("the founding depth");
+         return fmt::format(
+             "the local scour could not be estimated: check {} against general plus local scour "
+             "from the approach flow depth and velocity at the site",
+             founding);
+       },
+       [](const RuleInputs&) {
+         return std::string(
+             "no wet deposit-grid cell 0.5 D to 1.5 D upstream of the impact face at the output "
+             "nearest the peak (the pier stands too close to the inflow edge, or the flow there "
+             "was thinner than the wet threshold)");
+       }});
 
   // --- Protection of the pier.
   t.push_back(

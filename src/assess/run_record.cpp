@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -148,17 +151,19 @@ RunRecord load_run(const fs::path& dir) {
     }
   }
 
-  // Deposit grids, in the order of their index k.
+  // Deposit grids, in the order of their index k (five digits at least: more from k = 100000 on).
   const fs::path deposit_dir = dir / "deposit";
-  std::vector<fs::path> files;
+  std::vector<std::pair<unsigned long long, fs::path>> indexed;
   if (fs::is_directory(deposit_dir)) {
-    const std::regex name(R"(deposit_\d{5}\.csv)");
+    const std::regex name(R"(deposit_(\d{5,18})\.csv)");
+    std::smatch m;
     for (const auto& e : fs::directory_iterator(deposit_dir)) {
-      if (std::regex_match(e.path().filename().string(), name)) files.push_back(e.path());
+      const std::string file_name = e.path().filename().string();
+      if (std::regex_match(file_name, m, name)) indexed.emplace_back(std::stoull(m[1]), e.path());
     }
   }
-  std::sort(files.begin(), files.end());
-  for (const fs::path& f : files) {
+  std::sort(indexed.begin(), indexed.end());
+  for (const auto& [k, f] : indexed) {
     TimedGrid g;
     g.file = f;
     try {

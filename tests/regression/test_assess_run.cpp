@@ -6,12 +6,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "../unit/report_scratch_dir.hpp"
 #include "pierflow/report/atomic_file.hpp"
@@ -146,6 +148,32 @@ TEST_F(Assessed, AssessRewritesTheSummaryInPlace) {
   // Not a run directory: bad input, nothing written.
   report::test::ScratchDir scratch;
   EXPECT_EQ(program(scratch.path(), "assess nowhere"), 2);
+  // A cut-off the series' 1000 Hz cannot carry: bad input too, and the summary is kept.
+  EXPECT_EQ(program(root(), "assess tiny --cutoff 500"), 2);
+  EXPECT_NE(report::read_file(root() / "stderr.txt").find("use --cutoff below 500 Hz"),
+            std::string::npos);
+  EXPECT_EQ(report::read_json_file(dir / "summary.json"), again);
+}
+
+TEST_F(Assessed, ReadsDepositGridsNumberedPastFiveDigits) {
+  const fs::path original_dir = run_dir();  // made first: it sets root()
+  const fs::path copy = root() / "tiny-long";
+  fs::remove_all(copy);
+  fs::copy(original_dir, copy, fs::copy_options::recursive);
+  // the last grid as the run would number it from k = 100000 on (six digits)
+  std::vector<fs::path> grids;
+  for (const auto& e : fs::directory_iterator(copy / "deposit")) {
+    if (e.path().filename().string().starts_with("deposit_")) grids.push_back(e.path());
+  }
+  std::sort(grids.begin(), grids.end());
+  ASSERT_GE(grids.size(), 2u);
+  fs::rename(grids.back(), copy / "deposit" / "deposit_100000.csv");
+  ASSERT_EQ(program(root(), "assess tiny-long"), 0) << report::read_file(root() / "stderr.txt");
+  const json s = report::read_json_file(copy / "summary.json");
+  const json original = report::read_json_file(original_dir / "summary.json");
+  ASSERT_TRUE(original["deposit"]["time_s"].is_number());
+  EXPECT_EQ(s["deposit"]["time_s"], original["deposit"]["time_s"]);
+  fs::remove_all(copy);
 }
 
 TEST_F(Assessed, CompareWritesOneTableAndTheOverlays) {

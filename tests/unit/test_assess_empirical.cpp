@@ -25,6 +25,13 @@ TEST(Empirical, ImpactFormulas) {
 }
 
 TEST(Empirical, Hec18ScourAndItsK2Table) {
+  // K1 (Table 7.1): 1.1 for a square nose up to 5 deg of attack, 1.0 beyond (note 1) and for
+  // round noses
+  EXPECT_DOUBLE_EQ(hec18_k1(true, 0.0), 1.1);
+  EXPECT_DOUBLE_EQ(hec18_k1(true, -5.0), 1.1);
+  EXPECT_DOUBLE_EQ(hec18_k1(true, 5.5), 1.0);
+  EXPECT_DOUBLE_EQ(hec18_k1(true, 30.0), 1.0);
+  EXPECT_DOUBLE_EQ(hec18_k1(false, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(hec18_k2(4.0, 1.0, 0.0), 1.0);
   // HEC-18 K2 table, L/a = 4: 1.5 at 15 deg, 2.0 at 30 deg, 2.3 at 45 deg, 2.5 at 90 deg.
   const double deg = std::numbers::pi / 180.0;

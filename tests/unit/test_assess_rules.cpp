@@ -79,6 +79,12 @@ TEST(Rules, BlockageLowFroude) {
   on.froude = 0.99;
   off.froude = 1.0;
   expect_toggles("blockage-low-froude", on, off);
+  // no flow depth measured upstream: Fr is not known, which is not Fr = 0
+  RuleInputs unknown = base();
+  unknown.froude.reset();
+  unknown.flow_depth_m = 0.0;
+  expect_toggles("blockage-low-froude", on, unknown);
+  EXPECT_EQ(apply_rules(unknown).blockage, "low");
 }
 
 TEST(Rules, BlockageThickDeposit) {
@@ -147,6 +153,32 @@ TEST(Rules, FoundationDepth) {
   expect_toggles("foundation-too-shallow", shallow, deep);
   expect_toggles("foundation-depth-check", deep, shallow);
   expect_toggles("foundation-depth-unknown", base(), deep);
+  // the scour's figures as the estimate used them, the pier width a among them
+  RuleInputs skewed = shallow;
+  skewed.pier_width_m = 0.86;  // projected
+  skewed.scour_width_m = 0.30;
+  skewed.scour_k2 = 2.1;
+  const RiskAssessment r = apply_rules(skewed);
+  const auto f = std::find_if(r.recommendations.begin(), r.recommendations.end(),
+                              [](const Finding& x) { return x.rule == "foundation-too-shallow"; });
+  ASSERT_NE(f, r.recommendations.end());
+  EXPECT_NE(f->because.find("a = 0.3 m, K1 = 1, K2 = 2.1"), std::string::npos) << f->because;
+}
+
+TEST(Rules, FoundationScourUnknown) {
+  // Fr not known: no scour estimate, so none of the rules that compare with it
+  for (const bool given : {false, true}) {
+    RuleInputs known = base(), unknown = base();
+    if (given) known.foundation_depth_m = unknown.foundation_depth_m = 2.0;
+    unknown.froude.reset();
+    unknown.flow_depth_m = 0.0;
+    unknown.scour_depth_m = 0.0;
+    expect_toggles("foundation-scour-unknown", unknown, known);
+    const std::set<std::string> ids = fired(unknown);
+    for (const char* id : {"foundation-too-shallow", "foundation-depth-check",
+                           "foundation-depth-unknown", "foundation-scour-strengthen"})
+      EXPECT_FALSE(ids.count(id)) << id;
+  }
 }
 
 TEST(Rules, ProtectionNose) {

@@ -25,7 +25,8 @@
 
 namespace pierflow::assess {
 
-// A run directory that cannot be assessed (missing or malformed file); the message names it.
+// A run directory that cannot be assessed (missing or malformed file, or settings its series
+// cannot carry, such as a filter cut-off at or above half its sample rate); the message names it.
 class RunDirError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -63,7 +63,11 @@ inline double runup_empirical_m(double v_m_s, double beta_rad) {
 // y_s = 2.0 K1 K2 K3 a^0.65 y1^0.35 Fr1^0.43, m; K1 nose shape (square 1.1, round or
 // cylinder 1.0, sharp 0.9), K2 = (cos(theta) + L/a sin(theta))^0.65 angle of attack, K3 bed
 // condition (1.1 clear-water and plane bed). For round-nosed piers aligned with the flow
-// y_s <= 2.4 a when Fr1 <= 0.8 and <= 3.0 a above.
+// y_s <= 2.4 a when Fr1 <= 0.8 and <= 3.0 a above. K1 is that of the nose only up to 5 deg of
+// attack; beyond, K2 dominates and K1 = 1.0 (HEC-18 Table 7.1, note 1).
+inline double hec18_k1(bool square_nose, double attack_deg) {
+  return square_nose && std::abs(attack_deg) <= 5.0 ? 1.1 : 1.0;
+}
 inline double hec18_k2(double length_m, double width_m, double attack_rad) {
   return std::pow(std::abs(std::cos(attack_rad)) +
                       std::min(length_m / width_m, 12.0) * std::abs(std::sin(attack_rad)),

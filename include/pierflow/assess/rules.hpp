@@ -14,7 +14,9 @@ namespace pierflow::assess {
 struct RuleInputs {
   std::string debris_class;  // low-viscous | sub-viscous | viscous
   bool reached = false;      // the flow reached the pier
-  double froude = 0.0;
+  // Fr at the pier; none when no flow depth was measured upstream of it (the rules that need it
+  // are then not applied)
+  std::optional<double> froude;
   double reynolds = 0.0;
   std::string regime;  // laminar | transitional | turbulent
   double flow_depth_m = 0.0;
@@ -30,7 +32,9 @@ struct RuleInputs {
   double pier_length_m = 0.0;  // along its long axis
   std::string pier_shape;      // cylinder | rectangle | round-ended
   double pier_orientation_deg = 0.0;
-  double scour_depth_m = 0.0;  // HEC-18 local scour estimate
+  double scour_depth_m = 0.0;             // HEC-18 local scour estimate
+  double scour_width_m = 0.0;             // the pier width a of that estimate (its short side)
+  double scour_k1 = 1.0, scour_k2 = 1.0;  // its nose-shape and angle-of-attack factors
   std::optional<double> boulder_force_N;
   std::optional<double> deck_clearance_m, opening_width_m, foundation_depth_m, boulder_m;
 };
