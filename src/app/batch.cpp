@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <map>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -38,10 +39,32 @@ std::vector<fs::path> shard_sites(std::vector<fs::path> sites, const Shard& shar
   return mine;
 }
 
+namespace {
+
+// The run directories that more than one site of the batch would write (two site files with one
+// site.name), each with its site files. All the batch's sites are read, not only a shard's, so
+// that every shard refuses the same sites; a site file that cannot be read is left to its run.
+std::map<std::string, std::vector<fs::path>> shared_run_dirs(const BatchRequest& request) {
+  std::map<std::string, std::vector<fs::path>> by_dir;
+  for (const fs::path& site : request.sites) {
+    RunRequest r = request.overrides;
+    r.site_file = site;
+    try {
+      by_dir[default_run_dir_name(r)].push_back(site);
+    } catch (const std::exception&) {
+    }
+  }
+  std::erase_if(by_dir, [](const auto& entry) { return entry.second.size() < 2; });
+  return by_dir;
+}
+
+}  // namespace
+
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal) {
   const std::vector<fs::path> sites =
       request.shard ? shard_sites(request.sites, *request.shard) : request.sites;
+  const std::map<std::string, std::vector<fs::path>> shared = shared_run_dirs(request);
   const std::string shard_label =
       request.shard ? fmt::format("{}/{}", request.shard->index, request.shard->count) : "";
   fmt::print(out, "pierflow batch: {} site(s){}\n", sites.size(),
@@ -55,6 +78,7 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       e.status = "not run";
       e.error = "the batch was interrupted";
       entries.push_back(e);
+      if (code == kExitOk) code = kExitInterrupted;
       continue;
     }
     int site_code = kExitOk;
@@ -64,6 +88,14 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       r.out_dir.reset();
       PreparedRun prepared = prepare_run(r);
       prepared.run_dir = request.out_dir / prepared.run_dir.filename();
+      if (const auto s = shared.find(prepared.run_dir.filename().string()); s != shared.end()) {
+        std::vector<std::string> files;
+        for (const fs::path& f : s->second) files.push_back(f.string());
+        throw InputError(fmt::format(
+            "{}: site.name '{}' gives the run directory {}, which the batch's sites {} would all "
+            "write; give each site a name of its own",
+            site.string(), prepared.site.name, prepared.run_dir.string(), fmt::join(files, ", ")));
+      }
       e.site_name = prepared.site.name;
       e.run_dir = prepared.run_dir.filename();
       fmt::print(out, "== {} -> {}\n", site.string(), prepared.run_dir.string());

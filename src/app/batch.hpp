@@ -32,8 +32,11 @@ struct BatchRequest {
 };
 
 // Runs and assesses every site of the shard into out_dir/<site>-<resolution>/ and writes
-// out_dir/index.html (index-<i>-of-<n>.html for a shard). Returns the exit code: 0 when every
-// site completed and was assessed, else the first non-zero code of a site.
+// out_dir/index.html (index-<i>-of-<n>.html for a shard). Sites whose site.name another site
+// of the batch shares are refused (bad input) before they run, in every shard, so that no run
+// directory is written twice. Returns the exit code: 0 when every site completed and was
+// assessed, else the first non-zero code of a site (130 when an interruption left sites not
+// run).
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal);
 

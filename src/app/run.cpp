@@ -48,6 +48,11 @@ std::string resolution_label(const site::Simulation& simulation) {
   return fmt::format("dx{:g}", simulation.dx_m);
 }
 
+// <site.name>-<resolution>, the run directory's default name.
+std::string run_dir_name(const site::Site& site) {
+  return site.name + "-" + resolution_label(site.simulation);
+}
+
 void apply_overrides(const RunRequest& request, site::Simulation& simulation) {
   auto check = [](const std::optional<double>& value, const char* option, double max) {
     if (value && !(std::isfinite(*value) && *value > 0.0 && *value <= max)) {
@@ -352,9 +357,14 @@ PreparedRun prepare_run(const RunRequest& request) {
     throw InputError(fmt::format("{}: {}", request.site_file.string(), e.what()));
   }
   run.resolution_label = resolution_label(run.site.simulation);
-  run.run_dir = request.out_dir ? *request.out_dir
-                                : fs::path("runs") / (run.site.name + "-" + run.resolution_label);
+  run.run_dir = request.out_dir ? *request.out_dir : fs::path("runs") / run_dir_name(run.site);
   return run;
+}
+
+std::string default_run_dir_name(const RunRequest& request) {
+  site::Site site = site::load_site(request.site_file);
+  apply_overrides(request, site.simulation);
+  return run_dir_name(site);
 }
 
 PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides) {
@@ -606,6 +616,15 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     } catch (const std::exception& e) {
       outcome.status = RunStatus::failed;
       outcome.error = fmt::format("the run completed but its assessment failed: {}", e.what());
+      // No report may stand for this run: one of an earlier assessment (before a --resume) or a
+      // half-made one. The summary goes back to the run's own keys, with the error.
+      try {
+        for (const char* f : pages::kReportFiles) fs::remove(run.run_dir / f);
+        report::write_json_file(outcome.summary_path, summary(true, "error"));
+      } catch (const std::exception& again) {
+        outcome.error +=
+            fmt::format(" (and summary.json could not be rewritten: {})", again.what());
+      }
     }
   }
   outcome.steps = solver.steps();

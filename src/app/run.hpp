@@ -85,6 +85,10 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
 // Throws site::SiteError for a bad site file and InputError for bad options; writes nothing.
 PreparedRun prepare_run(const RunRequest& request);
 
+// The name of the run directory prepare_run() makes for the request without --out:
+// <site.name>-<resolution>. Reads the site file only; throws as prepare_run() does.
+std::string default_run_dir_name(const RunRequest& request);
+
 // The run stopped in `run_dir`, to be continued from its checkpoint (docs/running.md): the site
 // is read from the run directory's copy `site.yaml`, with the overrides the run was started with
 // (physics included: kernel, h/dx, regularisation cap, closure, artificial viscosity). Of

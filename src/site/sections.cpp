@@ -1,5 +1,6 @@
 // Reading each section of a site file (docs/site-format.md). Defaults come from the member
 // initialisers of site.hpp; ranges from the key table (keys.cpp) through MapReader.
+#include <algorithm>
 #include <span>
 
 #include <fmt/format.h>
@@ -38,9 +39,19 @@ std::optional<MapReader> open_section(MapReader& parent, Diagnostics& diagnostic
 
 void read_site_info(MapReader& r, Site& site, Diagnostics& diagnostics) {
   if (const auto name = r.required_text("name")) {
+    // The name makes the run directory <name>-<resolution> (docs/running.md): one directory
+    // name, inside the output directory.
+    const bool unsafe = std::any_of(name->begin(), name->end(), [](char c) {
+      return c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
     if (name->empty()) {
       diagnostics.error(diagnostics.mark_of(r.path_of("name")), r.path_of("name"),
                         "must not be empty");
+    } else if (unsafe || name->front() == '.') {
+      diagnostics.error(diagnostics.mark_of(r.path_of("name")), r.path_of("name"),
+                        fmt::format("'{}' cannot name a run directory: use no '/', '\\' or "
+                                    "control characters, and do not start it with '.'",
+                                    *name));
     }
     site.name = *name;
   }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -113,9 +114,9 @@ double fluid_elevation_m(const FlumeScene& flume) {
 
 Site parse_site(std::string_view yaml_text, std::string_view file_name) {
   detail::Diagnostics diagnostics{std::string(file_name)};
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(std::string(yaml_text));
+    documents = YAML::LoadAll(std::string(yaml_text));
   } catch (const YAML::ParserException& e) {
     if (const std::optional<YAML::Mark> tab = indenting_tab(yaml_text, e.mark.line)) {
       diagnostics.error(*tab, "",
@@ -126,6 +127,15 @@ Site parse_site(std::string_view yaml_text, std::string_view file_name) {
     }
     throw SiteError(diagnostics.take());
   }
+  // One site a file: a second document (after `---`) would otherwise be dropped unread.
+  for (std::size_t k = 1; k < documents.size(); ++k) {
+    if (documents[k].IsNull()) continue;  // an empty document says nothing
+    diagnostics.error(documents[k].Mark(), "",
+                      "a second YAML document: a site file holds one (its sections under one "
+                      "mapping, with no `---` between them)");
+    throw SiteError(diagnostics.take());
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) {
     diagnostics.error(YAML::Mark(), "",
                       root.IsNull() ? std::string("the file holds no site; a site file is a "

@@ -2,10 +2,14 @@
 // and handling, exit codes and durations as printed.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
+#include "batch.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
 #include "progress.hpp"
@@ -226,4 +230,59 @@ TEST(AppRun, ReplacesThePreviousRunOnly) {
   EXPECT_FALSE(fs::exists(dir / "snapshots/snapshot_00099.vtu"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   EXPECT_EQ(report::read_json_file(again.summary_path)["run"]["complete"], true);
+}
+
+TEST(AppBatch, RefusesSitesThatShareARunDirectoryInEveryShard) {
+  ScratchDir dir;
+  fs::create_directories(dir / "north");
+  fs::copy_file(kSite, dir / "tiny.yaml");
+  fs::copy_file(kSite, dir / "north" / "tiny.yaml");  // the same site.name, tiny-tank
+  for (const char* shard : {"", "1/2", "2/2"}) {
+    app::BatchRequest request;
+    request.sites = {dir / "tiny.yaml", dir / "north" / "tiny.yaml"};
+    request.out_dir = dir / "out";
+    if (*shard) request.shard = app::parse_shard(shard);
+    std::ostringstream out, err;
+    EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitBadInput) << shard;
+    EXPECT_NE(err.str().find("site.name 'tiny-tank' gives the run directory"), std::string::npos)
+        << err.str();
+    EXPECT_NE(err.str().find((dir / "north" / "tiny.yaml").string()), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "out" / "tiny-tank-dx0.02")) << shard;
+  }
+}
+
+TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {
+  ScratchDir dir;
+  app::BatchRequest request;
+  request.sites = {kSite};
+  request.out_dir = dir / "out";
+  const std::atomic<int> stop{SIGINT};  // arrived before the first site
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_batch(request, out, err, &stop), app::kExitInterrupted);
+  EXPECT_NE(report::read_file(dir / "out" / "index.md").find("not run"), std::string::npos);
+}
+
+TEST(AppRun, AFailedAssessmentLeavesNoReportAndSaysSoInTheSummary) {
+  ScratchDir dir;
+  app::RunRequest request = tiny_tank();
+  request.out_dir = dir.path();
+  request.duration_s = 0.002;
+  const app::PreparedRun run = app::prepare_run(request);
+  ASSERT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  ASSERT_TRUE(fs::exists(dir / "report.html"));
+  // The same run again, with a file where the report's figures go (made while the simulation
+  // runs): it stands for any failure of the assessment after a complete simulation.
+  app::RunControl control;
+  control.observer = [&](const sph::Solver&) {
+    if (!fs::exists(dir / "figures")) report::write_file_atomic(dir / "figures", "in the way\n");
+  };
+  const app::RunOutcome again = app::execute_run(run, control);
+  EXPECT_EQ(again.status, app::RunStatus::failed);
+  EXPECT_NE(again.error.find("its assessment failed"), std::string::npos) << again.error;
+  const nlohmann::json s = report::read_json_file(again.summary_path);
+  EXPECT_EQ(s["run"]["complete"], true);
+  EXPECT_EQ(s["run"]["stopped"], "error");
+  EXPECT_FALSE(s.contains("loads"));
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+  EXPECT_FALSE(fs::exists(dir / "report.md"));
 }

@@ -109,6 +109,12 @@ const std::vector<Case> kCases = {
       "`simulation`?)"}},
     {"negative-size.yaml",
      {"negative-size.yaml:7:17: piers[0].diameter_m: must be greater than 0 m, got -0.30"}},
+    {"unsafe-name.yaml",
+     {"unsafe-name.yaml:2:14: site.name: '../elsewhere' cannot name a run directory: use no '/', "
+      "'\\' or control characters, and do not start it with '.'"}},
+    {"two-documents.yaml",
+     {"two-documents.yaml:9:1: a second YAML document: a site file holds one (its sections under "
+      "one mapping, with no `---` between them)"}},
     {"not-a-mapping.yaml",
      {"not-a-mapping.yaml:1:1: a site file is a mapping of sections (site, debris, scene, ...), "
       "found a list"}},
