@@ -18,8 +18,9 @@
 // in time, its rounds see the machine at about one speed. Each round also times the machine's own
 // ceiling: one loop of arithmetic run alone and then on each of the threads at once (in L1,
 // nothing shared), whose speed-up falls below the thread count when the host runs the vCPUs on
-// one physical core or takes cycles away; and, before and after the rounds, how long a cache line
-// takes from one thread to the other and back (how far apart the host placed the two).
+// one physical core or takes cycles away; and, between the rounds, how long a cache line takes
+// from one thread to the other and back (how far apart the host placed the two), by which the
+// speed-ups are also given apart for the rounds run with the vCPUs close and far apart.
 #include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -136,9 +137,8 @@ double arithmetic_s(int threads, long reps) {
 
 // Nanoseconds for a cache line to pass from one thread to another and back (two threads spinning
 // on one atomic): how far apart the host placed the cores (docs/performance.md, scaling).
-double round_trip_ns() {
+double round_trip_ns(long passes) {
   alignas(64) std::atomic<long> ball{0};
-  constexpr long passes = 200000;
   double seconds = 0.0;
 #pragma omp parallel num_threads(2)
   {
@@ -156,6 +156,11 @@ double round_trip_ns() {
   }
   return 1e9 * seconds / passes;
 }
+
+// The host has placed the two vCPUs either close (a round trip of 60-125 ns) or far apart
+// (300-430 ns), nothing between (docs/performance.md): a round is counted at one placement when
+// the round trips before and after it lie on the same side of this.
+constexpr double far_trip_ns = 200.0;
 
 // The median of values (not empty).
 double median_of(std::vector<double> v) {
@@ -313,7 +318,10 @@ int main(int argc, char** argv) {
       for (int t : threads) start(t);
     // the speed-ups round by round, with the machine's ceiling and round trip beside them
     const bool compare = rounds > 1 && threads.size() > 1;
-    const double trip_before = compare ? round_trip_ns() : 0.0;
+    // round trips before each round and after the last: a short measure (some 2-8 ms) between
+    // the rounds, a long one (200,000 passes) before and after them all
+    std::vector<double> trip;
+    if (compare) trip.push_back(round_trip_ns(200000));
     // the ceiling's sweeps: about 20 ms of arithmetic on one thread
     long reps = 1000;
     if (compare) reps = std::max(1L, std::lround(reps * 0.02 / arithmetic_s(1, reps)));
@@ -334,6 +342,7 @@ int main(int argc, char** argv) {
           run.solver.reset();
         }
       }
+      if (compare) trip.push_back(round_trip_ns(r + 1 < rounds ? 20000 : 200000));
     }
     for (Timed& run : runs) {
       if (rounds > 1) report(run, n, steps);
@@ -353,9 +362,28 @@ int main(int argc, char** argv) {
         if (k == 1) {
           std::printf(
               "  a cache line from one thread to the other and back: %.0f ns before the rounds, "
-              "%.0f ns after\n",
-              trip_before, round_trip_ns());
+              "%.0f ns after; between them",
+              trip.front(), trip.back());
+          for (std::size_t r = 1; r + 1 < trip.size(); ++r) std::printf(" %.0f", trip[r]);
+          std::printf("\n");
         }
+        // the rounds by placement: close, far apart, or moved during the round
+        std::vector<double> close, far;
+        for (int r = 0; r < rounds; ++r) {
+          const bool far_before = trip[r] > far_trip_ns, far_after = trip[r + 1] > far_trip_ns;
+          if (far_before == far_after) (far_before ? far : close).push_back(ratio[r]);
+        }
+        auto placed = [](const std::vector<double>& v) {
+          if (v.empty())
+            std::printf(" none;");
+          else
+            std::printf(" %zu, median %.3f;", v.size(), median_of(v));
+        };
+        std::printf("  rounds at a round trip under %.0f ns before and after:", far_trip_ns);
+        placed(close);
+        std::printf(" over it:");
+        placed(far);
+        std::printf(" moved during the round: %zu\n", rounds - close.size() - far.size());
         const std::vector<double>& c = ceiling[k];
         std::printf("  the machine's ceiling in those rounds (arithmetic alone): median %.3f;",
                     median_of(c));
