@@ -1,5 +1,7 @@
 // `pierflow assess RUN_DIR`: re-assesses a run directory without simulating (docs/running.md).
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -8,6 +10,7 @@
 #include "assess_dir.hpp"
 #include "commands.hpp"
 #include "run.hpp"
+#include "run_dir_lock.hpp"
 
 namespace pierflow::app {
 
@@ -22,6 +25,13 @@ void add_assess_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("RUN_DIR", *dir, "run directory written by `pierflow run`")->required();
   cmd->callback([dir, settings, &exit_code] {
     exit_code = run_command_body<assess::RunDirError>([&] {
+      // not while a run (or another assessment) writes the directory
+      std::optional<RunDirLock> lock;
+      try {
+        if (std::filesystem::is_directory(*dir)) lock.emplace(*dir);
+      } catch (const InputError& e) {
+        throw assess::RunDirError(e.what());
+      }
       assess_directory(*dir, &std::cout, *settings);
       return kExitOk;
     });

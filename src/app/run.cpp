@@ -27,6 +27,7 @@
 #include "pierflow/sph/solver.hpp"
 #include "plan.hpp"
 #include "progress.hpp"
+#include "run_dir_lock.hpp"
 
 namespace pierflow::app {
 
@@ -419,7 +420,10 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     }
   }
   if (control.out) print_plan(*control.out, run, solver, threads);
+  std::optional<RunDirLock> lock;  // held to the end, the final assessment included
   try {
+    // An existing directory is locked before anything in it changes; a new one once made.
+    if (fs::is_directory(run.run_dir)) lock.emplace(run.run_dir);
     if (resume) {
       if (control.out) {
         fmt::print(*control.out, "resuming at t = {:g} s (step {}) from {}\n", solver.time(),
@@ -429,6 +433,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     } else {
       prepare_run_dir(run.run_dir, control.out);
     }
+    if (!lock) lock.emplace(run.run_dir);
   } catch (const fs::filesystem_error& e) {
     throw InputError(fmt::format("{}: cannot prepare the run directory: {}", run.run_dir.string(),
                                  e.code().message()));

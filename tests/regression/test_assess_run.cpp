@@ -153,6 +153,11 @@ TEST_F(Assessed, AssessRewritesTheSummaryInPlace) {
   EXPECT_NE(report::read_file(root() / "stderr.txt").find("use --cutoff below 500 Hz"),
             std::string::npos);
   EXPECT_EQ(report::read_json_file(dir / "summary.json"), again);
+  // Not while another process writes the directory (flock(1) holds its lock): refused, unchanged.
+  EXPECT_EQ(run_in(root(), std::string("flock tiny '") + PIERFLOW_BINARY + "' assess tiny"), 2);
+  EXPECT_NE(report::read_file(root() / "stderr.txt").find("another pierflow process is writing"),
+            std::string::npos);
+  EXPECT_EQ(report::read_json_file(dir / "summary.json"), again);
 }
 
 TEST_F(Assessed, ReadsDepositGridsNumberedPastFiveDigits) {

@@ -15,6 +15,7 @@
 #include "progress.hpp"
 #include "report_scratch_dir.hpp"
 #include "run.hpp"
+#include "run_dir_lock.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -285,4 +286,31 @@ TEST(AppRun, AFailedAssessmentLeavesNoReportAndSaysSoInTheSummary) {
   EXPECT_FALSE(s.contains("loads"));
   EXPECT_FALSE(fs::exists(dir / "report.html"));
   EXPECT_FALSE(fs::exists(dir / "report.md"));
+}
+
+TEST(AppRun, OneWriterPerRunDirectory) {
+  ScratchDir dir;
+  app::RunRequest request = tiny_tank();
+  request.out_dir = dir.path();
+  request.duration_s = 0.002;
+  const app::PreparedRun run = app::prepare_run(request);
+  ASSERT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  const std::string summary = report::read_file(dir / "summary.json");
+  {
+    // another writer holds the directory: the run is refused before it changes anything
+    const app::RunDirLock other(dir.path());
+    EXPECT_THROW(app::RunDirLock{dir.path()}, app::InputError);
+    try {
+      app::execute_run(run, {});
+      ADD_FAILURE() << "ran into a locked directory";
+    } catch (const app::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("another pierflow process is writing"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(report::read_file(dir / "summary.json"), summary);
+    EXPECT_TRUE(fs::exists(dir / "report.html"));
+  }
+  // released with its holder
+  EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
 }

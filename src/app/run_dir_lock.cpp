@@ -1,0 +1,41 @@
+#include "run_dir_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "run.hpp"
+
+namespace pierflow::app {
+
+RunDirLock::RunDirLock(const std::filesystem::path& dir) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) {
+    throw InputError(
+        fmt::format("{}: cannot open the run directory: {}", dir.string(), std::strerror(errno)));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK) {
+      throw InputError(fmt::format(
+          "{}: another pierflow process is writing this run directory (a run, a resumed run or "
+          "an assessment); let it end first",
+          dir.string()));
+    }
+    throw InputError(
+        fmt::format("{}: cannot lock the run directory: {}", dir.string(), std::strerror(error)));
+  }
+}
+
+RunDirLock::~RunDirLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the lock
+}
+
+}  // namespace pierflow::app
