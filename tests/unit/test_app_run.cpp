@@ -33,6 +33,16 @@ app::RunRequest tiny_tank() {
   return request;
 }
 
+// The tiny tank prepared for 0.002 s into `dir`, and run there once.
+app::PreparedRun completed_short_run(const fs::path& dir) {
+  app::RunRequest request = tiny_tank();
+  request.out_dir = dir;
+  request.duration_s = 0.002;
+  app::PreparedRun run = app::prepare_run(request);
+  EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  return run;
+}
+
 }  // namespace
 
 TEST(AppRun, ExitCodes) {
@@ -219,11 +229,7 @@ TEST(AppRun, RefusesADirectoryThatIsNotARun) {
 
 TEST(AppRun, ReplacesThePreviousRunOnly) {
   ScratchDir dir;
-  app::RunRequest request = tiny_tank();
-  request.out_dir = dir.path();
-  request.duration_s = 0.002;
-  const app::PreparedRun run = app::prepare_run(request);
-  ASSERT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  const app::PreparedRun run = completed_short_run(dir.path());
   report::write_file_atomic(dir / "snapshots/snapshot_00099.vtu", "stale");
   report::write_file_atomic(dir / "notes.txt", "mine\n");
   const app::RunOutcome again = app::execute_run(run, {});
@@ -265,11 +271,7 @@ TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {
 
 TEST(AppRun, AFailedAssessmentLeavesNoReportAndSaysSoInTheSummary) {
   ScratchDir dir;
-  app::RunRequest request = tiny_tank();
-  request.out_dir = dir.path();
-  request.duration_s = 0.002;
-  const app::PreparedRun run = app::prepare_run(request);
-  ASSERT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  const app::PreparedRun run = completed_short_run(dir.path());
   ASSERT_TRUE(fs::exists(dir / "report.html"));
   // The same run again, with a file where the report's figures go (made while the simulation
   // runs): it stands for any failure of the assessment after a complete simulation.
@@ -290,11 +292,7 @@ TEST(AppRun, AFailedAssessmentLeavesNoReportAndSaysSoInTheSummary) {
 
 TEST(AppRun, OneWriterPerRunDirectory) {
   ScratchDir dir;
-  app::RunRequest request = tiny_tank();
-  request.out_dir = dir.path();
-  request.duration_s = 0.002;
-  const app::PreparedRun run = app::prepare_run(request);
-  ASSERT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  const app::PreparedRun run = completed_short_run(dir.path());
   const std::string summary = report::read_file(dir / "summary.json");
   {
     // another writer holds the directory: the run is refused before it changes anything
