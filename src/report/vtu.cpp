@@ -32,6 +32,7 @@ class Base64Writer {
         pending_size_ = 0;
       }
     }
+    if (pending_size_ > 0) return;  // all of it went to the carry, which is not full yet
     for (; size >= 3; size -= 3, data += 3) encode(data, 3);
     std::copy(data, data + size, pending_.begin());
     pending_size_ = size;

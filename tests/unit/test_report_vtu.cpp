@@ -356,8 +356,13 @@ TEST(ReportVtu, HeaderAndDataAreOneBase64Stream) {
   EXPECT_EQ(text, "AwAAAAABAQ==");
 }
 
-TEST(ReportVtu, LargeSnapshotCrossesEncoderBlocks) {
-  const std::size_t n = 10007;  // several 4096-value blocks, odd tail for the base64 carry
+namespace {
+
+// Every array of n points, written in 4096-value blocks after a 4-byte header, decodes to its
+// input; the UInt8 arrays leave the base64 encoder a carry of 1 byte before the blocks whose
+// index is a multiple of 3 (n = 1 and n = 1 (mod 12288) end on such a block).
+void expect_snapshot_of_n_points_decodes(std::size_t n) {
+  SCOPED_TRACE("n = " + std::to_string(n));
   std::vector<double> x(n), y(n), z(n), h(n);
   std::vector<std::uint8_t> kind(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -382,7 +387,17 @@ TEST(ReportVtu, LargeSnapshotCrossesEncoderBlocks) {
   EXPECT_EQ(positions[3 * (n - 1) + 2], z[n - 1]);
   const auto offsets = values_of<std::int32_t>(array_named(root, "offsets"), "Int32", 1);
   EXPECT_EQ(offsets.back(), static_cast<std::int32_t>(n));
+  EXPECT_EQ(values_of<std::uint8_t>(array_named(root, "types"), "UInt8", 1),
+            std::vector<std::uint8_t>(n, 1));       // VTK_VERTEX
   EXPECT_TRUE(root.find_all("FieldData").empty());  // no time given
+}
+
+}  // namespace
+
+TEST(ReportVtu, SnapshotsOfEveryBlockPatternDecode) {
+  // one point; several blocks with an odd tail; counts whose last block takes a 1-byte carry
+  for (const std::size_t n : {1, 2, 3, 10007, 12289, 12290, 24577})
+    expect_snapshot_of_n_points_decodes(n);
 }
 
 TEST(ReportVtu, EmptySnapshotIsValid) {
