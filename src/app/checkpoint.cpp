@@ -20,10 +20,23 @@ using nlohmann::json;
 namespace {
 
 // The format's number goes up whenever a checkpoint of the format before cannot be continued bit
-// for bit. Format 2 stores the particles sorted by cells numbered along the axis of fewest cells
-// first (sph::CellGrid); format 1 stored them sorted by cells numbered x first.
-constexpr std::string_view kMagic = "pierflow run checkpoint 2\n";
-constexpr std::string_view kMagicFormat1 = "pierflow run checkpoint 1\n";
+// for bit. Format 3 keeps the excluded fluid's effective viscosity, which its snapshots show
+// (format 2 restored it as the material's); format 2 stores the particles sorted by cells
+// numbered along the axis of fewest cells first (sph::CellGrid), format 1 sorted by cells
+// numbered x first.
+constexpr std::string_view kMagic = "pierflow run checkpoint 3\n";
+struct OlderFormat {
+  std::string_view line, why;
+};
+constexpr OlderFormat kOlderFormats[] = {
+    {"pierflow run checkpoint 1\n",
+     "it was written by an older pierflow (checkpoint format 1), whose particle order this "
+     "build does not continue; start the run again"},
+    {"pierflow run checkpoint 2\n",
+     "it was written by an older pierflow (checkpoint format 2), which did not keep the "
+     "viscosity of the fluid that left the domain, so its snapshots would not continue as they "
+     "were; start the run again"},
+};
 
 // FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): detects a damaged file.
 std::uint64_t fnv1a(std::string_view bytes) {
@@ -143,10 +156,8 @@ RunCheckpoint read_checkpoint(const fs::path& file) {
     return InputError(fmt::format("{}: not a usable checkpoint: {}", file.string(), why));
   };
   const std::string_view all(bytes);
-  if (all.starts_with(kMagicFormat1)) {
-    throw corrupt(
-        "it was written by an older pierflow (checkpoint format 1), whose particle order this "
-        "build does not continue; start the run again");
+  for (const OlderFormat& older : kOlderFormats) {
+    if (all.starts_with(older.line)) throw corrupt(older.why);
   }
   if (!all.starts_with(kMagic)) throw corrupt("it does not start with the checkpoint line");
   if (all.size() < kMagic.size() + 24) throw corrupt("truncated");

@@ -22,18 +22,21 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
-ProgressReporter::ProgressReporter(std::ostream* out, ProgressStyle style, double duration_s)
+ProgressReporter::ProgressReporter(std::ostream* out, ProgressStyle style, double duration_s,
+                                   double start_time_s, long start_steps)
     : out_(out),
       style_(out ? style : ProgressStyle::quiet),
       duration_s_(duration_s),
+      start_time_s_(start_time_s),
+      start_steps_(start_steps),
       start_(Clock::now()),
       last_print_(start_) {}
 
 std::string ProgressReporter::line(const sph::Solver& solver, Clock::time_point now) const {
   const double wall_s = std::chrono::duration<double>(now - start_).count();
-  const double t = solver.time();
-  const double eta_s = t > 0.0 ? wall_s * std::max(duration_s_ - t, 0.0) / t : NAN;
-  const double rate = wall_s > 0.0 ? static_cast<double>(solver.steps()) *
+  const double t = solver.time(), done_s = t - start_time_s_;  // simulated in this session
+  const double eta_s = done_s > 0.0 ? wall_s * std::max(duration_s_ - t, 0.0) / done_s : NAN;
+  const double rate = wall_s > 0.0 ? static_cast<double>(solver.steps() - start_steps_) *
                                          static_cast<double>(solver.particles().size()) / wall_s
                                    : 0.0;
   return fmt::format(

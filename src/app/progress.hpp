@@ -14,7 +14,10 @@ namespace pierflow::app {
 
 class ProgressReporter {
  public:
-  ProgressReporter(std::ostream* out, ProgressStyle style, double duration_s);
+  // start_time_s, start_steps: where this session starts (a resumed run's checkpoint), so that
+  // the ETA and the rate count this session's simulated time and steps only.
+  ProgressReporter(std::ostream* out, ProgressStyle style, double duration_s,
+                   double start_time_s = 0.0, long start_steps = 0);
 
   // Call after every step; cheap when nothing is due.
   void update(const sph::Solver& solver);
@@ -28,6 +31,8 @@ class ProgressReporter {
   std::ostream* out_;
   ProgressStyle style_;
   double duration_s_;
+  double start_time_s_;
+  long start_steps_;
   Clock::time_point start_;
   Clock::time_point last_print_;
   double next_fraction_ = 0.05;  // lines style: next share of the duration to report

@@ -194,11 +194,13 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   fmt::print(out, "speed of sound: c0 = {:g} m/s (expected flow speed up to {:g} m/s)\n", s.c0_m_s,
              scene.expected_max_speed_m_s);
   const double dt = solver.dt_estimate();
-  const double duration = run.site.simulation.duration_s;
+  // what is left to simulate: all of it, or what a resumed run has still to do
+  const double duration = run.site.simulation.duration_s - solver.time();
   fmt::print(out,
              "time step: at most {:.3g} s (acoustic and viscous limits at rest); {:g} s of flow "
-             "takes at least {:.0f} steps\n",
-             dt, duration, std::ceil(duration / dt));
+             "{}take{} at least {:.0f} steps\n",
+             dt, duration, solver.time() > 0.0 ? "left " : "", solver.time() > 0.0 ? "" : "s",
+             std::ceil(duration / dt));
   const std::size_t per_particle = solver_bytes_per_particle(solver.particles());
   const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
   const RunPlan plan = plan_run(scene, solver, duration,
@@ -249,8 +251,9 @@ void prepare_run_dir(const fs::path& dir, std::ostream* out) {
 }
 
 // Before a resumed run continues: removes the temporaries of atomic writes a kill interrupted
-// (`.<name>.tmp-<pid>-<n>`) and every output numbered from `outputs` on (written after the
-// checkpoint; the resumed run writes them again).
+// (`.<name>.tmp-<pid>-<n>`), every output numbered from `outputs` on (written after the
+// checkpoint; the resumed run writes them again), and the reports of an assessment of the
+// stopped run (`pierflow assess` on it), which the continued run makes out of date.
 void clean_for_resume(const fs::path& dir, std::size_t outputs) {
   for (const fs::path& sub : {dir, dir / "snapshots", dir / "deposit"}) {
     if (!fs::is_directory(sub)) continue;
@@ -270,6 +273,8 @@ void clean_for_resume(const fs::path& dir, std::size_t outputs) {
     }
     if (!any) break;
   }
+  for (const char* name : pages::kReportFiles) fs::remove(dir / name);
+  fs::remove_all(dir / pages::kFiguresDir);
 }
 
 // Cells of the deposit grid whose centre lies inside a pier.
@@ -380,6 +385,27 @@ PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides)
                                kCheckpointFile));
   }
   auto checkpoint = std::make_shared<RunCheckpoint>(read_checkpoint(checkpoint_file));
+  // What the checkpoint continues must be there, checked before anything changes.
+  auto missing = [&](const std::string& what) {
+    return InputError(fmt::format("{}: the checkpoint continues {}; start the run again",
+                                  run_dir.string(), what));
+  };
+  if (checkpoint->sampler) {
+    // the series file as the run continues it: the partial one if any, else the committed one
+    const fs::path partial = run_dir / "series.csv.partial", committed = run_dir / "series.csv";
+    const fs::path& series = fs::exists(partial) ? partial : committed;
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(series, ec);
+    if (ec || size < checkpoint->sampler->position.bytes) {
+      throw missing(fmt::format("{} bytes of series.csv, which {}",
+                                checkpoint->sampler->position.bytes,
+                                ec ? "is missing" : fmt::format("holds only {}", size)));
+    }
+  }
+  for (const report::PvdEntry& e : checkpoint->snapshots.written) {
+    if (!fs::exists(run_dir / e.file))
+      throw missing(fmt::format("the output {}, which is missing", e.file.string()));
+  }
   RunRequest request = checkpoint->request;
   request.site_file = run_dir / "site.yaml";
   if (overrides.threads > 0) request.threads = overrides.threads;
@@ -424,6 +450,11 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
   try {
     // An existing directory is locked before anything in it changes; a new one once made.
     if (fs::is_directory(run.run_dir)) lock.emplace(run.run_dir);
+    if (resume && !fs::exists(run.run_dir / kCheckpointFile)) {
+      // the run that held the directory completed (and removed its checkpoint) meanwhile
+      throw InputError(
+          fmt::format("{}: the run is complete; nothing to resume", run.run_dir.string()));
+    }
     if (resume) {
       if (control.out) {
         fmt::print(*control.out, "resuming at t = {:g} s (step {}) from {}\n", solver.time(),
@@ -498,7 +529,8 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     };
   };
 
-  ProgressReporter progress(control.progress, control.progress_style, simulation.duration_s);
+  ProgressReporter progress(control.progress, control.progress_style, simulation.duration_s,
+                            solver.time(), solver.steps());
   auto stop_requested = [&] {
     return control.stop_signal && control.stop_signal->load(std::memory_order_relaxed) != 0;
   };

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 
 #include <fmt/format.h>
 
@@ -15,23 +14,19 @@ namespace pierflow::app {
 
 RunDirLock::RunDirLock(const std::filesystem::path& dir) {
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd_ < 0) {
-    throw InputError(
-        fmt::format("{}: cannot open the run directory: {}", dir.string(), std::strerror(errno)));
+  if (fd_ < 0) return;  // what cannot be opened is reported by the writes that follow
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  const int error = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (error == EWOULDBLOCK) {
+    throw InputError(fmt::format(
+        "{}: another pierflow process is writing this run directory (a run, a resumed run or "
+        "an assessment); let it end first",
+        dir.string()));
   }
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    ::close(fd_);
-    fd_ = -1;
-    if (error == EWOULDBLOCK) {
-      throw InputError(fmt::format(
-          "{}: another pierflow process is writing this run directory (a run, a resumed run or "
-          "an assessment); let it end first",
-          dir.string()));
-    }
-    throw InputError(
-        fmt::format("{}: cannot lock the run directory: {}", dir.string(), std::strerror(error)));
-  }
+  // A file system without locks (some network mounts): the directory goes unguarded, as it
+  // would be without this class.
 }
 
 RunDirLock::~RunDirLock() {

@@ -12,7 +12,8 @@ class RunDirLock {
  public:
   // Takes the lock on `dir`, an existing directory, without waiting. Throws InputError naming
   // the directory when another open of it (another process, or another lock of this one) holds
-  // the lock, and when the directory cannot be opened.
+  // the lock. Where the file system has no locks, or the directory cannot be opened, it holds
+  // none and the writes go on unguarded.
   explicit RunDirLock(const std::filesystem::path& dir);
   ~RunDirLock();
   RunDirLock(const RunDirLock&) = delete;

@@ -142,7 +142,9 @@ double Solver::dt_estimate() const {
 
 namespace {
 
-constexpr char kCheckpointMagic[16] = "pierflow-state2";
+// Format 3 adds the excluded fluid's effective viscosity, which its snapshots show.
+constexpr char kCheckpointMagic[16] = "pierflow-state3";
+constexpr std::size_t kMagicStem = 14;  // "pierflow-state", then the format's digit
 
 template <class T>
 void write_raw(std::ostream& out, const T* data, std::size_t count) {
@@ -183,14 +185,20 @@ void Solver::save_state(std::ostream& out) const {
   write_raw(out, &impl_->max_move2, 1);
   for (const Field<double>* v : {&impl_->xb, &impl_->yb, &impl_->zb})
     write_raw(out, v->data(), store_.wall_begin);
+  // the excluded fluid keeps its last effective viscosity (the active fluid's is recomputed)
+  write_raw(out, store_.eta.data() + store_.fluid_count, store_.wall_begin - store_.fluid_count);
   if (!out) throw std::runtime_error("could not write the checkpoint");
 }
 
 void Solver::load_state(std::istream& in) {
   char magic[sizeof kCheckpointMagic];
   in.read(magic, sizeof magic);
-  if (!in || !std::equal(magic, magic + sizeof magic, kCheckpointMagic))
+  if (!in || !std::equal(magic, magic + kMagicStem, kCheckpointMagic))
     throw std::runtime_error("not a pierflow checkpoint");
+  if (!std::equal(magic, magic + sizeof magic, kCheckpointMagic))
+    throw std::runtime_error(fmt::format(
+        "a checkpoint of format {} of an older pierflow, which this one (format {}) cannot resume",
+        magic[kMagicStem], kCheckpointMagic[kMagicStem]));
   std::uint64_t header[4];
   read_raw(in, header, 4);
   double scalars[3];
@@ -213,6 +221,7 @@ void Solver::load_state(std::istream& in) {
   read_raw(in, &max_move2, 1);
   Field<double> xb = impl_->xb, yb = impl_->yb, zb = impl_->zb;
   for (Field<double>* v : {&xb, &yb, &zb}) read_raw(in, v->data(), store_.wall_begin);
+  read_raw(in, loaded.eta.data() + header[2], loaded.wall_begin - header[2]);
   for (std::size_t i = loaded.wall_begin; i < loaded.size(); ++i) {
     if (loaded.kind[i] != Kind::boundary || loaded.x[i] != store_.x[i] ||
         loaded.y[i] != store_.y[i] || loaded.z[i] != store_.z[i])

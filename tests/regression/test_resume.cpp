@@ -138,6 +138,39 @@ TEST_F(Resume, TwiceInterruptedRunEndsAsTheUninterruptedOne) {
   EXPECT_EQ(report::read_json_file(dir / "summary.json")["site"]["file"], kSite.string());
 }
 
+// A resume needs what its checkpoint continues: a series shorter than the checkpoint's position,
+// or a snapshot it lists gone, is refused before anything changes. A report made of the stopped
+// run is removed when the run goes on, since the run makes it out of date.
+TEST(ResumeChecks, RefusesWhatTheCheckpointCannotContinueAndDropsStaleReports) {
+  report::test::ScratchDir scratch;
+  const fs::path dir = scratch / "run";
+  ASSERT_EQ(run_until(app::prepare_run(request_for(dir)), 137).status, app::RunStatus::interrupted);
+  const std::string series = report::read_file(dir / "series.csv");
+  const std::string summary = report::read_file(dir / "summary.json");
+  report::write_file_atomic(dir / "series.csv", series.substr(0, series.size() / 2));
+  EXPECT_THROW(app::prepare_resume(dir, {}), app::InputError);
+  report::write_file_atomic(dir / "series.csv", series);
+  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / app::kCheckpointFile);
+  ASSERT_FALSE(checkpoint.snapshots.written.empty());
+  const fs::path listed = checkpoint.snapshots.written.back().file, snapshot = dir / listed;
+  const std::string kept = report::read_file(snapshot);
+  fs::remove(snapshot);
+  try {
+    app::prepare_resume(dir, {});
+    ADD_FAILURE() << "resumed without a snapshot the checkpoint lists";
+  } catch (const app::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(listed.string() + ", which is missing"), std::string::npos)
+        << e.what();
+  }
+  report::write_file_atomic(snapshot, kept);
+  EXPECT_EQ(report::read_file(dir / "summary.json"), summary);
+  EXPECT_EQ(report::read_file(dir / "series.csv"), series);
+  // an assessment of the stopped run, then the run goes on and stops again
+  report::write_file_atomic(dir / "report.html", "of the run stopped at step 137");
+  ASSERT_EQ(run_until(app::prepare_resume(dir, {}), 300).status, app::RunStatus::interrupted);
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+}
+
 // The program killed with SIGKILL at an arbitrary moment after its first periodic checkpoint:
 // the series has rows past the checkpoint, a snapshot may be half written; --resume cuts back to
 // the checkpoint and ends as the uninterrupted run.
@@ -190,19 +223,23 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   // A damaged checkpoint: nothing of the run directory changes.
   ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 0);
   report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
-                            "pierflow run checkpoint 2\ngarbage that is not a checkpoint");
+                            "pierflow run checkpoint 3\ngarbage that is not a checkpoint");
   const std::string summary = report::read_file(scratch / "damaged" / "summary.json");
   EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("not a usable checkpoint"),
             std::string::npos);
   EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
-  // A checkpoint of the format before: refused as such, nothing changed.
-  report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
-                            "pierflow run checkpoint 1\nstate in the older particle order");
-  EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
-  EXPECT_NE(report::read_file(scratch / "stderr.txt").find("older pierflow (checkpoint format 1)"),
-            std::string::npos);
-  EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
+  // A checkpoint of an older format: refused as such, nothing changed.
+  for (const char* format : {"1", "2"}) {
+    report::write_file_atomic(
+        scratch / "damaged" / app::kCheckpointFile,
+        std::string("pierflow run checkpoint ") + format + "\nstate this build does not continue");
+    EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
+    EXPECT_NE(report::read_file(scratch / "stderr.txt")
+                  .find(std::string("older pierflow (checkpoint format ") + format + ")"),
+              std::string::npos);
+    EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
+  }
   // --resume takes no site and no other override.
   EXPECT_EQ(run_program("run '" + kSite.string() + "' --resume done", scratch), 2);
   EXPECT_EQ(run_program("run --resume done --dx 0.02", scratch), 2);

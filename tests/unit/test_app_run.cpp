@@ -60,6 +60,20 @@ TEST(AppRun, FormatsDurations) {
   EXPECT_EQ(app::format_duration(std::numeric_limits<double>::quiet_NaN()), "?");
 }
 
+TEST(AppRun, ProgressCountsThisSessionOnly) {
+  const app::PreparedRun run = app::prepare_run(tiny_tank());
+  sph::Solver solver(run.scene.settings, run.scene.particles);
+  for (int k = 0; k < 5; ++k) solver.step();
+  // a session that starts here (as a resumed run does) has simulated nothing yet: no ETA, and
+  // no rate from the earlier steps
+  std::ostringstream out;
+  app::ProgressReporter progress(&out, app::ProgressStyle::lines, 0.3, solver.time(),
+                                 solver.steps());
+  progress.finish(solver);
+  EXPECT_NE(out.str().find("step 5 "), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("ETA ?  0 particle-steps/s"), std::string::npos) << out.str();
+}
+
 TEST(AppRun, SiteSpacingNamesTheRunDirectory) {
   const app::PreparedRun run = app::prepare_run(tiny_tank());
   EXPECT_EQ(run.resolution_label, "dx0.02");

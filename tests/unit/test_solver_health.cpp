@@ -73,8 +73,8 @@ std::vector<double> run_fields(const Case& c, int threads, int steps) {
   return out;
 }
 
-// Two stores hold the same particles in the same order, bit for bit: index, position, velocity
-// and both densities (boundary particles included).
+// Two stores hold the same particles in the same order, bit for bit: index, position, velocity,
+// both densities and the effective viscosity (boundary particles included).
 void expect_same_particles(const sph::ParticleStore& a, const sph::ParticleStore& b,
                            const std::string& context) {
   ASSERT_EQ(a.size(), b.size()) << context;
@@ -87,6 +87,7 @@ void expect_same_particles(const sph::ParticleStore& a, const sph::ParticleStore
     ASSERT_EQ(a.vz[i], b.vz[i]) << at;
     ASSERT_EQ(a.rho[i], b.rho[i]) << at;
     ASSERT_EQ(a.rho_half[i], b.rho_half[i]) << at;
+    ASSERT_EQ(a.eta[i], b.eta[i]) << at;
   }
 }
 
@@ -184,7 +185,11 @@ TEST(Solver, ResumesBitForBitFromACheckpoint) {
 // every step: the two runs must agree bit for bit, walls included. The scene is the dam break
 // with its far end wall taken away and the domain ending there: the surge leaves the back wall,
 // runs the floor and falls off its end, where fluid is excluded beside walls it has just pressed.
-TEST(Solver, SkippingSettledWallsChangesNothing) {
+namespace {
+
+// The small dam break with its floor cut at x = 0.2 m, open there: the surge leaves the domain
+// and its particles are excluded.
+Case open_ended_dam_break() {
   const Case closed = small_dam_break();
   Case c;
   c.settings = closed.settings;
@@ -201,6 +206,13 @@ TEST(Solver, SkippingSettledWallsChangesNothing) {
   // pressed have no fluid near them once it is gone, and must still settle
   c.particles.add_fluid(0.185, 0.045, 0.005, c.settings.rho0_kg_m3);
   c.particles.vx.back() = 1.0;
+  return c;
+}
+
+}  // namespace
+
+TEST(Solver, SkippingSettledWallsChangesNothing) {
+  const Case c = open_ended_dam_break();
   constexpr int kSteps = 2400;
   sph::Solver skipping(c.settings, c.particles);
   sph::Solver every(c.settings, c.particles);
@@ -217,11 +229,41 @@ TEST(Solver, SkippingSettledWallsChangesNothing) {
                         "after " + std::to_string(kSteps) + " steps");
 }
 
+// A new solver loaded from a checkpoint holds what the saved one held, the effective viscosity of
+// the excluded fluid included (its snapshots show it; the active fluid's is recomputed).
+TEST(Solver, ACheckpointKeepsTheExcludedFluidsViscosity) {
+  const Case c = open_ended_dam_break();
+  sph::Solver saved(c.settings, c.particles);
+  while (saved.excluded_count() < 2 && saved.steps() < 4000) saved.step();
+  ASSERT_GE(saved.excluded_count(), 2u) << "the surge must leave the domain";
+  std::stringstream state;
+  saved.save_state(state);
+  sph::Solver loaded(c.settings, c.particles);
+  loaded.load_state(state);
+  const sph::ParticleStore& a = saved.particles();
+  const sph::ParticleStore& b = loaded.particles();
+  ASSERT_EQ(a.fluid_count, b.fluid_count);
+  bool varied = false;  // the yield law gave them viscosities other than the material's
+  for (std::size_t i = a.fluid_count; i < a.wall_begin; ++i) {
+    EXPECT_EQ(a.eta[i], b.eta[i]) << "excluded particle " << i;
+    varied = varied || a.eta[i] != c.settings.eta_b_Pa_s;
+  }
+  EXPECT_TRUE(varied);
+}
+
 TEST(Solver, RefusesAForeignCheckpoint) {
   const Case c = small_dam_break();
   sph::Solver solver(c.settings, c.particles);
   std::stringstream junk("not a checkpoint at all");
   EXPECT_THROW(solver.load_state(junk), std::runtime_error);
+  std::stringstream older(std::string("pierflow-state2\0", 16) + std::string(64, '\0'));
+  try {
+    solver.load_state(older);
+    ADD_FAILURE() << "loaded a state of format 2";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("format 2 of an older pierflow"), std::string::npos)
+        << e.what();
+  }
   Case other = small_dam_break();
   other.particles.add_fluid(0.05, 0.04, 0.17, 1500.0);
   sph::Solver bigger(other.settings, other.particles);
