@@ -20,6 +20,8 @@ std::string_view to_string(ConvergenceStatus status) {
       return "fewer than 3 points";
     case ConvergenceStatus::degenerate:
       return "degenerate";
+    case ConvergenceStatus::mixed_piers:
+      return "governing pier differs between the runs";
   }
   return "?";
 }

@@ -27,6 +27,7 @@ enum class ConvergenceStatus {
   converged,       // the three finest values are equal: f0 = f1, no order
   too_few_points,  // fewer than three finite values at distinct spacings
   degenerate,      // one change is zero and the other not, or equal spacings
+  mixed_piers,     // the rungs' figures are of different piers (the governing one changed)
 };
 
 std::string_view to_string(ConvergenceStatus status);

@@ -70,9 +70,11 @@ std::vector<StudyConvergence> StudyTable::convergence() const {
       c.group = g;
       c.figure = f;
       std::vector<LadderPoint> points;
+      std::vector<std::string> piers;  // whose figures the points are
       for (const StudyRun& r : runs) {
         if (r.group == g && r.complete && r.figures[f] && std::isfinite(*r.figures[f])) {
           points.push_back({r.dx_m, *r.figures[f]});
+          if (std::find(piers.begin(), piers.end(), r.pier) == piers.end()) piers.push_back(r.pier);
         }
       }
       c.points = points.size();
@@ -80,7 +82,9 @@ std::vector<StudyConvergence> StudyTable::convergence() const {
         c.finest_dx_m = fine->dx_m;
         c.finest_value = *fine->figures[f];
       }
-      c.extrapolation = richardson(points);
+      // figures of different piers (the governing pier changed with the spacing) are no sequence
+      c.extrapolation = piers.size() > 1 ? Extrapolation{ConvergenceStatus::mixed_piers, {}, {}}
+                                         : richardson(points);
       out.push_back(c);
     }
   }
@@ -162,7 +166,8 @@ void hold_caps_within_groups(const StudyRequest& request, std::vector<RunRequest
 
 std::string study_group_name(const StudyRequest& request, const PreparedRun& rung) {
   const site::Simulation& sim = rung.site.simulation;
-  std::string name = fmt::format("{}, h/dx {:g}, eta_max {:.4g} Pa s", site::to_string(sim.kernel),
+  // shortest round-trip numbers: two groups that differ in a setting never share a name
+  std::string name = fmt::format("{}, h/dx {}, eta_max {} Pa s", site::to_string(sim.kernel),
                                  sim.h_over_dx, rung.scene.settings.eta_max_Pa_s);
   if (!request.closures.empty()) {
     name += fmt::format(", closure {}", site::to_string(sim.turbulence_closure));
@@ -189,6 +194,12 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
   for (const RunRequest& r : rungs) {
     const PreparedRun prepared = prepare_run(r);
     labels.push_back(r.out_dir->filename().string());
+    if (std::find(labels.begin(), labels.end() - 1, labels.back()) != labels.end() - 1) {
+      throw InputError(fmt::format(
+          "two rungs of the study would share the run directory {} (spacings or settings that "
+          "print alike); make them differ more",
+          (dir / labels.back()).string()));
+    }
     table.site = prepared.site.name;
     table.duration_s = prepared.site.simulation.duration_s;
   }
@@ -226,7 +237,11 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     run.complete = ran.status == RunStatus::complete;
     run.run_dir = labels[k];
     run.figures.assign(table.figures.size(), std::nullopt);
-    if (run.complete) run.figures = source.read(ran.run_dir);
+    if (run.complete) {
+      FigureSource::Read read = source.read(ran.run_dir);
+      run.figures = std::move(read.values);
+      run.pier = std::move(read.pier);
+    }
     table.threads = omp_get_max_threads();
     table.runs.push_back(run);
     outcome.all_complete = outcome.all_complete && run.complete;

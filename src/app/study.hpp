@@ -31,7 +31,8 @@ struct StudyRequest {
 
 // One finished (or failed) rung.
 struct StudyRun {
-  // The settings other than dx, "cubic-spline, h/dx 1.3, eta_max 318.2 Pa s" (study_group_name).
+  // The settings other than dx, "cubic-spline, h/dx 1.3, eta_max 318.32 Pa s" (study_group_name,
+  // its numbers in full).
   std::string group;
   std::string kernel;
   double h_over_dx = 0.0;
@@ -46,6 +47,7 @@ struct StudyRun {
   bool complete = false;
   std::string run_dir;  // relative to the study directory
   std::vector<std::optional<double>> figures;
+  std::string pier;  // whose figures they are: the run's governing pier (label)
 };
 
 // Convergence of one figure within one group.

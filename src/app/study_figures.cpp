@@ -20,14 +20,15 @@ class AssessmentFigures final : public FigureSource {
     };
   }
 
-  std::vector<std::optional<double>> read(const std::filesystem::path& run_dir) const override {
+  Read read(const std::filesystem::path& run_dir) const override {
     assess::RunRecord record = assess::load_run(run_dir);
-    if (record.piers.empty()) return std::vector<std::optional<double>>(figures().size());
+    if (record.piers.empty()) return {std::vector<std::optional<double>>(figures().size()), {}};
     const assess::Assessment a = assess::assess_run(std::move(record));
     const assess::PierAssessment& p = a.main();
     std::optional<double> peak, peak_raw;
     if (p.loads.reached) peak = p.loads.peak_N, peak_raw = p.loads.peak_raw_N;
-    return {peak, peak_raw, p.loads.static_N, p.vacuum.max_length_m, p.deposit.depth_at_pier_m};
+    return {{peak, peak_raw, p.loads.static_N, p.vacuum.max_length_m, p.deposit.depth_at_pier_m},
+            p.pier.label};
   }
 };
 

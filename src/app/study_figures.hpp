@@ -20,7 +20,11 @@ class FigureSource {
   virtual std::vector<StudyFigure> figures() const = 0;
   // The value of each of figures() for one finished run; nothing where the run gives none.
   // Throws std::runtime_error naming the file for a run directory it cannot read.
-  virtual std::vector<std::optional<double>> read(const std::filesystem::path& run_dir) const = 0;
+  struct Read {
+    std::vector<std::optional<double>> values;
+    std::string pier;  // whose figures they are (the run's governing pier); empty: none
+  };
+  virtual Read read(const std::filesystem::path& run_dir) const = 0;
 };
 
 // The assessment's figures of the governing pier: filtered and raw peak load, static load,

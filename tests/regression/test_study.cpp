@@ -1,9 +1,10 @@
-// `pierflow study` end to end on the tiny tank (data/tiny-tank-study.yaml): a two-rung coarse ladder
-// through the program, its run directories, tables and plot; and a ladder it refuses.
+// `pierflow study` end to end on the tiny tank (data/tiny-tank-study.yaml): a two-rung coarse
+// ladder through the program, its run directories, tables and plot; and a ladder it refuses.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -95,9 +96,10 @@ TEST(Study, TwoRungLadderOfTheTinyTank) {
       report::read_json_file(out / "dx0.02" / "parameters.json")["solver"]["eta_max_Pa_s"];
   EXPECT_EQ(report::read_json_file(out / "dx0.025" / "parameters.json")["solver"]["eta_max_Pa_s"],
             cap);
-  char cap_text[32];
-  std::snprintf(cap_text, sizeof cap_text, "%.4g", cap);
-  const std::string group = "\"cubic-spline, h/dx 1.3, eta_max " + std::string(cap_text) +
+  // the group names the cap in full (the shortest text that reads back to it)
+  char full[32];
+  const std::to_chars_result end = std::to_chars(full, full + sizeof full, cap);
+  const std::string group = "\"cubic-spline, h/dx 1.3, eta_max " + std::string(full, end.ptr) +
                             " Pa s\",cubic-spline,1.3," + fmt_number(cap) + ",";
   EXPECT_EQ(
       rows[1].rfind(group + "0.025," + std::to_string(coarse["run"]["particles_fluid"].get<int>()) +

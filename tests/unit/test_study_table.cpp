@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "pierflow/report/atomic_file.hpp"
 #include "report_scratch_dir.hpp"
@@ -55,7 +57,30 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+// The tiny study tank over two spacings, into `study`.
+StudyRequest tiny_tank_ladder() {
+  StudyRequest r;
+  r.site_file = fs::path(PIERFLOW_SOURCE_DIR) / "tests/regression/data/tiny-tank-study.yaml";
+  r.out_dir = "study";
+  r.dx_m = {0.02, 0.025};
+  return r;
+}
+
 }  // namespace
+
+// A site of several piers whose governing pier changes with the spacing gives no sequence to
+// extrapolate: the finest run's figure stays the reference.
+TEST(StudyTable, NoExtrapolationAcrossDifferentPiers) {
+  StudyTable t = table();
+  for (StudyRun& r : t.runs) r.pier = "pier1";
+  EXPECT_EQ(t.convergence()[0].extrapolation.status, ConvergenceStatus::monotone);
+  t.runs[2].pier = "pier2";  // governs at dx 0.01 only
+  const StudyConvergence c = t.convergence()[0];
+  EXPECT_EQ(c.extrapolation.status, ConvergenceStatus::mixed_piers);
+  EXPECT_FALSE(c.extrapolation.extrapolated);
+  EXPECT_EQ(*c.finest_value, 1.0001);
+  EXPECT_FALSE(error_reference(c)->extrapolated);
+}
 
 TEST(StudyTable, ConvergencePerGroupAndFigure) {
   const std::vector<StudyConvergence> c = table().convergence();
@@ -189,10 +214,7 @@ TEST(StudyRungs, RejectsLaddersThatCannotBeRun) {
 // closure, each group holding the default cap of its own finest spacing, and group names that
 // tell the closures apart (the scene is built, nothing is run).
 TEST(StudyRungs, ClosureAxisMakesAGroupPerClosure) {
-  StudyRequest r;
-  r.site_file = fs::path(PIERFLOW_SOURCE_DIR) / "tests/regression/data/tiny-tank-study.yaml";
-  r.out_dir = "study";
-  r.dx_m = {0.02, 0.025};
+  StudyRequest r = tiny_tank_ladder();
   r.h_over_dx = {1.3, 1.5};
   r.closures = {site::TurbulenceClosure::on, site::TurbulenceClosure::off};
   std::vector<RunRequest> rungs = study_rungs(r);
@@ -241,4 +263,16 @@ TEST(StudyRungs, ClosureAxisMakesAGroupPerClosure) {
   EXPECT_EQ(name.find("closure"), std::string::npos) << name;
   r.closures = {site::TurbulenceClosure::on, site::TurbulenceClosure::on};
   EXPECT_THROW(study_rungs(r), InputError);
+}
+
+// Caps that agree to four digits are two groups, not one: the names give the numbers in full.
+TEST(StudyRungs, GroupNamesTellCloseCapsApart) {
+  StudyRequest r = tiny_tank_ladder();
+  r.eta_max_Pa_s = {1000.2, 1000.4};
+  const std::vector<RunRequest> rungs = study_rungs(r);
+  ASSERT_EQ(rungs.size(), 4u);
+  std::set<std::string> groups;
+  for (const RunRequest& rung : rungs) groups.insert(study_group_name(r, prepare_run(rung)));
+  EXPECT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups.count("cubic-spline, h/dx 1.3, eta_max 1000.2 Pa s"), 1u);
 }
