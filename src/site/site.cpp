@@ -112,11 +112,56 @@ double fluid_elevation_m(const FlumeScene& flume) {
   return z0 + 0.5 * length * slope + flume.release_volume_m3 / (width * length);
 }
 
+namespace {
+
+// Where a second YAML document starts: a `---` line after content, or content after a `...`
+// line (YAML 1.2 §9.2: both markers stand at the start of a line). yaml-cpp's YAML::Load reads
+// the first document only, and its LoadAll does not end on some malformed inputs (a lone `,`),
+// so the markers are looked for in the text.
+std::optional<YAML::Mark> second_document(std::string_view text) {
+  auto marker = [](std::string_view line, std::string_view m) {
+    return line.starts_with(m) && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+  };
+  auto is_content = [](std::string_view line) {
+    const std::size_t first = line.find_first_not_of(" \t");
+    return first != std::string_view::npos && line[first] != '#' && line[0] != '%';
+  };
+  bool content = false, ended = false;
+  int number = 0;
+  for (std::size_t start = 0; start < text.size(); ++number) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    start = end + 1;
+    if (marker(line, "---")) {
+      if (content || ended) {
+        YAML::Mark at;
+        at.line = number;
+        return at;
+      }
+      content = is_content(line.substr(3));  // `--- {site: ...}` starts with content
+    } else if (marker(line, "...")) {
+      ended = content || ended;
+    } else if (is_content(line)) {
+      if (ended) {
+        YAML::Mark at;
+        at.line = number;
+        return at;
+      }
+      content = true;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Site parse_site(std::string_view yaml_text, std::string_view file_name) {
   detail::Diagnostics diagnostics{std::string(file_name)};
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(std::string(yaml_text));
+    root = YAML::Load(std::string(yaml_text));
   } catch (const YAML::ParserException& e) {
     if (const std::optional<YAML::Mark> tab = indenting_tab(yaml_text, e.mark.line)) {
       diagnostics.error(*tab, "",
@@ -127,15 +172,13 @@ Site parse_site(std::string_view yaml_text, std::string_view file_name) {
     }
     throw SiteError(diagnostics.take());
   }
-  // One site a file: a second document (after `---`) would otherwise be dropped unread.
-  for (std::size_t k = 1; k < documents.size(); ++k) {
-    if (documents[k].IsNull()) continue;  // an empty document says nothing
-    diagnostics.error(documents[k].Mark(), "",
-                      "a second YAML document: a site file holds one (its sections under one "
-                      "mapping, with no `---` between them)");
+  // One site a file: a second document would otherwise be dropped unread.
+  if (const std::optional<YAML::Mark> second = second_document(yaml_text)) {
+    diagnostics.error(*second, "",
+                      "a second YAML document starts here: a site file holds one (its sections "
+                      "under one mapping, with no `---` between them)");
     throw SiteError(diagnostics.take());
   }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) {
     diagnostics.error(YAML::Mark(), "",
                       root.IsNull() ? std::string("the file holds no site; a site file is a "

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pierflow/site/site.hpp"
@@ -113,8 +114,8 @@ const std::vector<Case> kCases = {
      {"unsafe-name.yaml:2:14: site.name: '../elsewhere' cannot name a run directory: use no '/', "
       "'\\' or control characters, and do not start it with '.'"}},
     {"two-documents.yaml",
-     {"two-documents.yaml:9:1: a second YAML document: a site file holds one (its sections under "
-      "one mapping, with no `---` between them)"}},
+     {"two-documents.yaml:8:1: a second YAML document starts here: a site file holds one (its "
+      "sections under one mapping, with no `---` between them)"}},
     {"not-a-mapping.yaml",
      {"not-a-mapping.yaml:1:1: a site file is a mapping of sections (site, debris, scene, ...), "
       "found a list"}},
@@ -244,4 +245,30 @@ TEST(SiteErrors, AnUnknownShapeHidesItsSizeKeys) {
               "shape.yaml:4:17: piers[0].shape: unknown value `square`; allowed: cylinder, "
               "rectangle, round-ended");
   }
+}
+
+// Documents are told apart by their markers at the start of a line: an explicit start before the
+// site is one document, a second start or content after an end is a second. A lone `,` (the
+// fuzzer's find: yaml-cpp's LoadAll never returns on it) is a syntax error like any other.
+TEST(SiteErrors, OneYamlDocumentAFile) {
+  const std::string site =
+      "site:\n  name: x\n  notes: |\n    --- in a block scalar, indented: text\n"
+      "debris: {class: viscous, unit_weight_kN_m3: 20}\nscene: {type: flume}\n"
+      "piers: [{shape: cylinder, diameter_m: 0.3}]\n";  // 7 lines
+  EXPECT_EQ(ps::parse_site(site, "one.yaml").notes, "--- in a block scalar, indented: text\n");
+  EXPECT_NO_THROW(ps::parse_site("# a comment\n---\n" + site, "one.yaml"));
+  EXPECT_NO_THROW(ps::parse_site(site + "...\n# the end\n", "one.yaml"));
+  const std::pair<std::string, int> twos[] = {
+      {site + "---\nbridge: {deck_clearance_m: 2}\n", 8},   // at the second start
+      {site + "...\nbridge: {deck_clearance_m: 2}\n", 9}};  // at the content after the end
+  for (const auto& [two, line] : twos) {
+    try {
+      ps::parse_site(two, "two.yaml");
+      ADD_FAILURE() << "read a second document:\n" << two;
+    } catch (const ps::SiteError& e) {
+      ASSERT_EQ(e.diagnostics().size(), 1u);
+      EXPECT_EQ(e.diagnostics()[0].line, line) << ps::to_string(e.diagnostics()[0]);
+    }
+  }
+  EXPECT_THROW(ps::parse_site(",", "comma.yaml"), ps::SiteError);
 }
