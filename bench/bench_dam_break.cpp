@@ -158,7 +158,7 @@ double round_trip_ns(long passes) {
 }
 
 // The host has placed the two vCPUs either close (a round trip of 60-125 ns) or far apart
-// (300-430 ns), nothing between (docs/performance.md): a round is counted at one placement when
+// (300-800 ns), nothing between (docs/performance.md): a round is counted at one placement when
 // the round trips before and after it lie on the same side of this.
 constexpr double far_trip_ns = 200.0;
 

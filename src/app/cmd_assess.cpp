@@ -1,5 +1,4 @@
 // `pierflow assess RUN_DIR`: re-assesses a run directory without simulating (docs/running.md).
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -28,7 +27,7 @@ void add_assess_command(CLI::App& cli, int& exit_code) {
       // not while a run (or another assessment) writes the directory
       std::optional<RunDirLock> lock;
       try {
-        if (std::filesystem::is_directory(*dir)) lock.emplace(*dir);
+        lock.emplace(*dir);
       } catch (const InputError& e) {
         throw assess::RunDirError(e.what());
       }

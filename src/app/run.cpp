@@ -21,6 +21,7 @@
 #include "pierflow/probe/pier_sampler.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
+#include "pierflow/report/csv.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/scene/pier.hpp"
 #include "pierflow/site/resolution.hpp"
@@ -198,9 +199,8 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   const double duration = run.site.simulation.duration_s - solver.time();
   fmt::print(out,
              "time step: at most {:.3g} s (acoustic and viscous limits at rest); {:g} s of flow "
-             "{}take{} at least {:.0f} steps\n",
-             dt, duration, solver.time() > 0.0 ? "left " : "", solver.time() > 0.0 ? "" : "s",
-             std::ceil(duration / dt));
+             "{} at least {:.0f} steps\n",
+             dt, duration, solver.time() > 0.0 ? "left take" : "takes", std::ceil(duration / dt));
   const std::size_t per_particle = solver_bytes_per_particle(solver.particles());
   const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
   const RunPlan plan = plan_run(scene, solver, duration,
@@ -250,6 +250,12 @@ void prepare_run_dir(const fs::path& dir, std::ostream* out) {
   for (const char* name : kRunFiles) fs::remove(dir / name);
 }
 
+// Removes the reports of an assessment (report.html, report.md, figures/) from a run directory.
+void remove_reports(const fs::path& dir) {
+  for (const char* name : pages::kReportFiles) fs::remove(dir / name);
+  fs::remove_all(dir / pages::kFiguresDir);
+}
+
 // Before a resumed run continues: removes the temporaries of atomic writes a kill interrupted
 // (`.<name>.tmp-<pid>-<n>`), every output numbered from `outputs` on (written after the
 // checkpoint; the resumed run writes them again), and the reports of an assessment of the
@@ -273,8 +279,7 @@ void clean_for_resume(const fs::path& dir, std::size_t outputs) {
     }
     if (!any) break;
   }
-  for (const char* name : pages::kReportFiles) fs::remove(dir / name);
-  fs::remove_all(dir / pages::kFiguresDir);
+  remove_reports(dir);
 }
 
 // Cells of the deposit grid whose centre lies inside a pier.
@@ -391,15 +396,12 @@ PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides)
                                   run_dir.string(), what));
   };
   if (checkpoint->sampler) {
-    // the series file as the run continues it: the partial one if any, else the committed one
-    const fs::path partial = run_dir / "series.csv.partial", committed = run_dir / "series.csv";
-    const fs::path& series = fs::exists(partial) ? partial : committed;
-    std::error_code ec;
-    const std::uintmax_t size = fs::file_size(series, ec);
-    if (ec || size < checkpoint->sampler->position.bytes) {
+    const std::optional<std::uintmax_t> size =
+        report::CsvSeriesWriter::continuable_bytes(run_dir / "series.csv");
+    if (!size || *size < checkpoint->sampler->position.bytes) {
       throw missing(fmt::format("{} bytes of series.csv, which {}",
                                 checkpoint->sampler->position.bytes,
-                                ec ? "is missing" : fmt::format("holds only {}", size)));
+                                size ? fmt::format("holds only {}", *size) : "is missing"));
     }
   }
   for (const report::PvdEntry& e : checkpoint->snapshots.written) {
@@ -656,7 +658,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       // No report may stand for this run: one of an earlier assessment (before a --resume) or a
       // half-made one. The summary goes back to the run's own keys, with the error.
       try {
-        for (const char* f : pages::kReportFiles) fs::remove(run.run_dir / f);
+        remove_reports(run.run_dir);
         report::write_json_file(outcome.summary_path, summary(true, "error"));
       } catch (const std::exception& again) {
         outcome.error +=

@@ -70,11 +70,13 @@ std::vector<StudyConvergence> StudyTable::convergence() const {
       c.group = g;
       c.figure = f;
       std::vector<LadderPoint> points;
-      std::vector<std::string> piers;  // whose figures the points are
+      const StudyRun* first = nullptr;  // of the points
+      bool mixed_piers = false;         // the points' figures are of more than one pier
       for (const StudyRun& r : runs) {
         if (r.group == g && r.complete && r.figures[f] && std::isfinite(*r.figures[f])) {
           points.push_back({r.dx_m, *r.figures[f]});
-          if (std::find(piers.begin(), piers.end(), r.pier) == piers.end()) piers.push_back(r.pier);
+          if (!first) first = &r;
+          mixed_piers = mixed_piers || r.pier != first->pier;
         }
       }
       c.points = points.size();
@@ -83,8 +85,8 @@ std::vector<StudyConvergence> StudyTable::convergence() const {
         c.finest_value = *fine->figures[f];
       }
       // figures of different piers (the governing pier changed with the spacing) are no sequence
-      c.extrapolation = piers.size() > 1 ? Extrapolation{ConvergenceStatus::mixed_piers, {}, {}}
-                                         : richardson(points);
+      c.extrapolation =
+          mixed_piers ? Extrapolation{ConvergenceStatus::mixed_piers, {}, {}} : richardson(points);
       out.push_back(c);
     }
   }

@@ -49,6 +49,16 @@ CsvSeriesWriter::CsvSeriesWriter(std::filesystem::path path, std::vector<std::st
   file_.flush();
 }
 
+std::optional<std::uintmax_t> CsvSeriesWriter::continuable_bytes(
+    const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::path partial = partial_of(path);
+  const std::uintmax_t size =
+      std::filesystem::file_size(std::filesystem::exists(partial, ec) ? partial : path, ec);
+  if (ec) return std::nullopt;
+  return size;
+}
+
 namespace {
 
 AtomicFile continued(const std::filesystem::path& path, std::uintmax_t bytes) {

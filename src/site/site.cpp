@@ -126,6 +126,11 @@ std::optional<YAML::Mark> second_document(std::string_view text) {
     const std::size_t first = line.find_first_not_of(" \t");
     return first != std::string_view::npos && line[first] != '#' && line[0] != '%';
   };
+  auto at = [](int line) {
+    YAML::Mark mark;
+    mark.line = line;
+    return mark;
+  };
   bool content = false, ended = false;
   int number = 0;
   for (std::size_t start = 0; start < text.size(); ++number) {
@@ -135,20 +140,12 @@ std::optional<YAML::Mark> second_document(std::string_view text) {
     if (line.ends_with('\r')) line.remove_suffix(1);
     start = end + 1;
     if (marker(line, "---")) {
-      if (content || ended) {
-        YAML::Mark at;
-        at.line = number;
-        return at;
-      }
+      if (content || ended) return at(number);
       content = is_content(line.substr(3));  // `--- {site: ...}` starts with content
     } else if (marker(line, "...")) {
       ended = content || ended;
     } else if (is_content(line)) {
-      if (ended) {
-        YAML::Mark at;
-        at.line = number;
-        return at;
-      }
+      if (ended) return at(number);
       content = true;
     }
   }

@@ -65,8 +65,9 @@ inline double runup_empirical_m(double v_m_s, double beta_rad) {
 // condition (1.1 clear-water and plane bed). For round-nosed piers aligned with the flow
 // y_s <= 2.4 a when Fr1 <= 0.8 and <= 3.0 a above. K1 is that of the nose only up to 5 deg of
 // attack; beyond, K2 dominates and K1 = 1.0 (HEC-18 Table 7.1, note 1).
+inline constexpr double kHec18NoseAttack_deg = 5.0;
 inline double hec18_k1(bool square_nose, double attack_deg) {
-  return square_nose && std::abs(attack_deg) <= 5.0 ? 1.1 : 1.0;
+  return square_nose && std::abs(attack_deg) <= kHec18NoseAttack_deg ? 1.1 : 1.0;
 }
 inline double hec18_k2(double length_m, double width_m, double attack_rad) {
   return std::pow(std::abs(std::cos(attack_rad)) +

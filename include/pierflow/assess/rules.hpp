@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "pierflow/assess/empirical.hpp"
+
 namespace pierflow::assess {
 
 // The figures the rules look at (SI units), gathered from the assessment of the governing pier.
@@ -59,7 +61,7 @@ inline constexpr double kLowFroude = 1.0;
 inline constexpr double kThickDepositOverDepth = 1.0;
 inline constexpr double kOpeningOverBoulderHigh = 1.5;
 inline constexpr double kOpeningOverBoulderMedium = 2.0;
-inline constexpr double kNoseAlignment_deg = 5.0;
+inline constexpr double kNoseAlignment_deg = empirical::kHec18NoseAttack_deg;  // HEC-18 K1's limit
 inline constexpr int kBlockageHighPoints = 3;
 
 // The rule table, in the order reports list it.

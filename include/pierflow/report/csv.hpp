@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -36,6 +37,9 @@ class CsvSeriesWriter {
   // already committed to `path` is moved back to `<path>.partial` first. Throws
   // std::system_error when neither file holds position.bytes bytes.
   CsvSeriesWriter(std::filesystem::path path, std::vector<std::string> columns, Position position);
+  // The bytes the file that such a continuation starts from holds (`<path>.partial` if it
+  // exists, else `path`); nothing when neither exists. Changes nothing.
+  static std::optional<std::uintmax_t> continuable_bytes(const std::filesystem::path& path);
 
   // One sample: exactly one value per column.
   void append(std::span<const double> row);
