@@ -15,13 +15,15 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
   const bool face = p.load_component == "impact face";
   const auto static_line = [](const assess::LoadFigures& F) {
     if (F.static_N) {
-      return fmt::format("{} (settled from t = {:.3g} s; amplification {})",
+      return fmt::format("{} (settled from t = {:.3g} s; amplification {}; {})",
                          pages::format_force(F.static_N),
                          F.settled_from_s.value_or(F.window_start_s),
-                         F.amplification ? fmt::format("{:.3g}", *F.amplification) : "-");
+                         F.amplification ? fmt::format("{:.3g}", *F.amplification) : "-",
+                         pages::settle_margin_text(F));
     }
     return "none, not settled: " +
-           (F.not_settled_reasons.empty() ? F.amplification_note : F.not_settled_reasons.front());
+           (F.not_settled_reasons.empty() ? F.amplification_note : F.not_settled_reasons.front()) +
+           (F.settle_margin ? "; " + pages::settle_margin_text(F) : std::string());
   };
   fmt::print(out, "  peak load:     {} filtered at t = {:.3g} s (raw maximum {}) on the {}; {}\n",
              pages::format_force(L.peak_N), L.peak_time_s, pages::format_force(L.peak_raw_N),

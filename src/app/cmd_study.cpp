@@ -98,6 +98,11 @@ Subcommand register_study_command(CLI::App& cli) {
                    "regularisation caps eta_max, Pa s (default: docs/scenes.md)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  study
+      ->add_option("--solver-tolerance", o->request.implicit_tolerance,
+                   "implicit viscous solve tolerances, in g (default 1e-3)")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-12, 1.0));
   study->add_option("--closure", o->closures, "turbulence closures to compare: on, off, auto")
       ->delimiter(',');
   CLI::Option* duration =

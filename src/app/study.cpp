@@ -24,6 +24,7 @@ std::string rung_label(const StudyRequest& study, const RunRequest& rung) {
   if (!study.h_over_dx.empty()) label += fmt::format("-h{:g}", *rung.h_over_dx);
   if (!study.eta_max_Pa_s.empty()) label += fmt::format("-etamax{:g}", *rung.eta_max_Pa_s);
   if (!study.closures.empty()) label += fmt::format("-closure-{}", site::to_string(*rung.closure));
+  if (!study.implicit_tolerance.empty()) label += fmt::format("-tol{:g}", *rung.implicit_tolerance);
   return label;
 }
 
@@ -128,11 +129,13 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
   unique(study.h_over_dx, "--h-over-dx");
   unique(study.eta_max_Pa_s, "--regularisation");
   unique(study.closures, "--closure");
+  unique(study.implicit_tolerance, "--solver-tolerance");
   std::vector<RunRequest> rungs;
   for (const auto& kernel : or_unset(study.kernels)) {
     for (const auto& h : or_unset(study.h_over_dx)) {
       for (const auto& eta : or_unset(study.eta_max_Pa_s)) {
         for (const auto& closure : or_unset(study.closures)) {
+          for (const auto& tolerance : or_unset(study.implicit_tolerance)) {
           for (double d : dx) {
             RunRequest r;
             r.site_file = study.site_file;
@@ -141,10 +144,12 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
             r.h_over_dx = h;
             r.eta_max_Pa_s = eta;
             r.closure = closure;
+            r.implicit_tolerance = tolerance;
             r.duration_s = study.duration_s;
             r.threads = study.threads;
             r.out_dir = study.out_dir / rung_label(study, r);
             rungs.push_back(r);
+          }
           }
         }
       }
@@ -173,6 +178,9 @@ std::string study_group_name(const StudyRequest& request, const PreparedRun& run
                                  sim.h_over_dx, rung.scene.settings.eta_max_Pa_s);
   if (!request.closures.empty()) {
     name += fmt::format(", closure {}", site::to_string(sim.turbulence_closure));
+  }
+  if (!request.implicit_tolerance.empty()) {
+    name += fmt::format(", solver tolerance {} g", rung.scene.settings.implicit_tolerance);
   }
   return name;
 }
@@ -229,6 +237,9 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     run.kernel = std::string(site::to_string(sim.kernel));
     run.h_over_dx = sim.h_over_dx;
     run.eta_max_Pa_s = prepared.scene.settings.eta_max_Pa_s;
+    if (prepared.scene.settings.viscous_scheme == sph::ViscousScheme::backward_euler) {
+      run.implicit_tolerance_g = prepared.scene.settings.implicit_tolerance;
+    }
     run.group = study_group_name(request, prepared);
     run.dx_m = sim.dx_m;
     run.fluid = prepared.scene.particles.count(sph::Kind::fluid);

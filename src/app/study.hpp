@@ -1,6 +1,6 @@
 #pragma once
 // `pierflow study` (docs/accuracy.md): a ladder of runs of one site over spacings (and,
-// optionally, kernels, h/dx, regularisation caps and closures), each a normal run directory, and a
+// optionally, kernels, h/dx, regularisation caps, closures and the implicit solve's tolerance), each a normal run directory, and a
 // table of what each figure does as the spacing shrinks: the change against the finest run and, for
 // a monotone sequence of three or more, the Richardson-extrapolated value and observed order
 // (richardson.hpp).
@@ -24,6 +24,7 @@ struct StudyRequest {
   std::vector<double> h_over_dx;                  // empty: the site's
   std::vector<double> eta_max_Pa_s;               // empty: the default cap
   std::vector<site::TurbulenceClosure> closures;  // empty: the site's
+  std::vector<double> implicit_tolerance;         // of the implicit viscous solve; empty: 1e-3
   std::optional<double> duration_s;
   int threads = 0;
   std::filesystem::path out_dir;
@@ -37,6 +38,8 @@ struct StudyRun {
   std::string kernel;
   double h_over_dx = 0.0;
   std::optional<double> eta_max_Pa_s;  // the regularisation cap the run used
+  // The implicit viscous solve's tolerance (in g), when the run took the implicit step.
+  std::optional<double> implicit_tolerance_g;
   double dx_m = 0.0;
   std::size_t fluid = 0, boundary = 0;
   long steps = 0;
@@ -92,7 +95,8 @@ std::vector<RunRequest> study_rungs(const StudyRequest& request);
 void hold_caps_within_groups(const StudyRequest& request, std::vector<RunRequest>& rungs);
 
 // The group of a prepared rung: its settings other than dx, "cubic-spline, h/dx 1.3, eta_max
-// 318.2 Pa s", with ", closure on" (auto, off) when the study compares closures.
+// 318.2 Pa s", with ", closure on" (auto, off) when the study compares closures and ", solver
+// tolerance 0.0001 g" when it compares tolerances.
 std::string study_group_name(const StudyRequest& request, const PreparedRun& rung);
 
 struct StudyControl {

@@ -67,9 +67,10 @@ RunErrors run_errors(const StudyRun& run, const StudyConvergence& c) {
 
 std::string runs_csv(const StudyTable& t, const std::vector<StudyConvergence>& conv) {
   std::vector<std::string> header{
-      "group",       "kernel",          "h_over_dx",          "eta_max_Pa_s",
-      "dx_m",        "particles_fluid", "particles_boundary", "steps",
-      "wall_time_s", "cpu_time_s",      "complete",           "run_dir"};
+      "group",           "kernel",        "h_over_dx",       "eta_max_Pa_s",
+      "solver_tolerance_g", "dx_m",      "particles_fluid", "particles_boundary",
+      "steps",           "wall_time_s",   "cpu_time_s",      "complete",
+      "run_dir"};
   for (const StudyFigure& f : t.figures) {
     header.push_back(f.name);
     header.push_back(f.name + "_change_vs_finest");
@@ -81,6 +82,7 @@ std::string runs_csv(const StudyTable& t, const std::vector<StudyConvergence>& c
                                  r.kernel,
                                  fmt::format("{:g}", r.h_over_dx),
                                  r.eta_max_Pa_s ? fmt::format("{:g}", *r.eta_max_Pa_s) : "default",
+                                 number(r.implicit_tolerance_g),
                                  fmt::format("{:g}", r.dx_m),
                                  std::to_string(r.fluid),
                                  std::to_string(r.boundary),

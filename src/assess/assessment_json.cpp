@@ -31,6 +31,8 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
       {"static_N", optional_number(L.static_N)},
       {"settled", L.settled},
       {"settled_from_s", optional_number(L.settled_from_s)},
+      {"settle_margin", optional_number(L.settle_margin)},
+      {"settle_marginal", L.settle_marginal},
       {"static_window",
        {{"start_s", L.window_start_s},
         {"end_s", L.window_end_s},
@@ -42,10 +44,10 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
        fmt::format("final window clamp({:g} x record, {:g} s, {:g} s); filtered force within "
                    "+-{:g} % of its window mean and mean impact velocity <= {:g} % of the "
                    "approach velocity; a window mean and range below {:g} % of the peak is a "
-                   "settled zero load",
+                   "settled zero load; a margin within a factor {:g} of 1 is marginal",
                    s.settle.window_fraction, s.settle.min_window_s, s.settle.max_window_s,
                    100.0 * s.settle.band_fraction, 100.0 * s.settle.rest_velocity_fraction,
-                   100.0 * s.settle.zero_fraction_of_peak)},
+                   100.0 * s.settle.zero_fraction_of_peak, s.settle.marginal_factor)},
       {"not_settled_reasons", L.not_settled_reasons},
       {"amplification", optional_number(L.amplification)},
   };

@@ -78,7 +78,8 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
   L.window_mean_N = sum / static_cast<double>(n - w0);
   L.window_velocity_m_s =
       vcount ? vsum / static_cast<double>(vcount) : std::numeric_limits<double>::quiet_NaN();
-  if (record < 2.0 * window) {
+  const bool long_enough = record >= 2.0 * window;
+  if (!long_enough) {
     L.not_settled_reasons.push_back(
         fmt::format("the record ({:.3g} s) is shorter than twice the static window ({:.3g} s)",
                     record, window));
@@ -102,6 +103,19 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
         L.window_velocity_m_s, window, 100.0 * c.rest_velocity_fraction, rest_velocity));
   }
   L.settled = L.not_settled_reasons.empty();
+  if (long_enough) {
+    const auto ratio = [](double allowed, double seen) {
+      return seen > 0.0 ? allowed / seen : kSettleMarginCap;
+    };
+    const double departure =
+        std::max(L.window_max_N - L.window_mean_N, L.window_mean_N - L.window_min_N);
+    const double zero_margin = ratio(zero_bound, std::max(std::abs(L.window_mean_N),
+                                                          L.window_max_N - L.window_min_N));
+    double margin = std::max(ratio(band, departure), zero_margin);
+    if (vcount) margin = std::min(margin, ratio(rest_velocity, L.window_velocity_m_s));
+    L.settle_margin = std::min(margin, kSettleMarginCap);
+    L.settle_marginal = margin < c.marginal_factor && margin * c.marginal_factor > 1.0;
+  }
   if (L.settled) {
     L.static_N = L.window_mean_N;
     L.static_is_zero = zero_load;

@@ -15,6 +15,16 @@ std::string format_force(std::optional<double> N) {
   return fmt::format("{:.3g} N", *N);
 }
 
+std::string settle_margin_text(const assess::LoadFigures& L) {
+  if (!L.settle_margin) return "";
+  const std::string m = *L.settle_margin >= assess::kSettleMarginCap
+                            ? fmt::format("settle margin over {:g}", assess::kSettleMarginCap)
+                            : fmt::format("settle margin {:.2g}", *L.settle_margin);
+  if (!L.settle_marginal) return m;
+  return m + (L.settled ? ": marginal, a perturbed run may not settle"
+                        : ": marginal, a perturbed run may settle");
+}
+
 namespace detail {
 
 std::string number(double v, const char* unit) {
@@ -32,12 +42,13 @@ std::string optional_number(const std::optional<double>& v, const char* unit) {
 
 std::string static_text(const assess::LoadFigures& L) {
   if (L.static_N) {
-    return fmt::format("{} (mean over {:.3g}-{:.3g} s, settled from {:.3g} s)",
+    return fmt::format("{} (mean over {:.3g}-{:.3g} s, settled from {:.3g} s; {})",
                        format_force(L.static_N), L.window_start_s, L.window_end_s,
-                       L.settled_from_s.value_or(L.window_start_s));
+                       L.settled_from_s.value_or(L.window_start_s), settle_margin_text(L));
   }
   return "not settled: " +
-         (L.not_settled_reasons.empty() ? L.amplification_note : L.not_settled_reasons.front());
+         (L.not_settled_reasons.empty() ? L.amplification_note : L.not_settled_reasons.front()) +
+         (L.settle_margin ? "; " + settle_margin_text(L) : std::string());
 }
 
 std::string load_name(const assess::PierAssessment& p) {

@@ -26,3 +26,7 @@ pierflow_add_test(NAME test_assess_run LABEL regression SOURCES test_assess_run.
 target_compile_definitions(test_assess_run PRIVATE PIERFLOW_BINARY="$<TARGET_FILE:pierflow>"
                            PIERFLOW_ARTEFACT_DIR="${PROJECT_BINARY_DIR}/artefacts")
 add_dependencies(test_assess_run pierflow)
+
+# The study's case 1 and case 4 flumes at the quick preset: the static-load ordering.
+pierflow_add_test(NAME test_study_flows LABEL regression SOURCES test_study_flows.cpp
+                  LIBS pierflow_run TIMEOUT 600)

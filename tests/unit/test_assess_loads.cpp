@@ -161,3 +161,37 @@ TEST(Loads, ShortRecordIsNotSettled) {
   const LoadFigures L = run(s);
   EXPECT_FALSE(L.settled);
 }
+
+// The settle margin is the factor by which the tightest criterion passes: a steady deposit with
+// a small ripple passes the +-10 % band by the ratio of the band to the ripple; a ripple just
+// inside or just outside the band is marginal either way; a record too short to judge has none.
+TEST(Loads, SettleMarginMeasuresHowFirmlyTheTestPasses) {
+  auto rippled = [](double amplitude) {
+    Series s = impact(10.0, 1.0, 1.2, 100.0, 20.0, 0.0);
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+      if (s.t[i] > 1.0) s.f[i] += amplitude * std::sin(2 * std::numbers::pi * 2.0 * s.t[i]);
+    }
+    return run(s);
+  };
+  const LoadFigures firm = rippled(0.2);  // +-1 % of 20 N: ten times inside the band
+  ASSERT_TRUE(firm.settled);
+  ASSERT_TRUE(firm.settle_margin);
+  EXPECT_NEAR(*firm.settle_margin, 10.0, 0.5);
+  EXPECT_FALSE(firm.settle_marginal);
+  const LoadFigures inside = rippled(1.6);  // +-8 %: passes by 1.25
+  ASSERT_TRUE(inside.settled);
+  EXPECT_NEAR(*inside.settle_margin, 1.25, 0.05);
+  EXPECT_TRUE(inside.settle_marginal);
+  const LoadFigures outside = rippled(2.5);  // +-12.5 %: fails by 0.8
+  EXPECT_FALSE(outside.settled);
+  ASSERT_TRUE(outside.settle_margin);
+  EXPECT_NEAR(*outside.settle_margin, 0.8, 0.03);
+  EXPECT_TRUE(outside.settle_marginal);
+  const LoadFigures far = rippled(8.0);  // +-40 %: fails clearly
+  EXPECT_NEAR(*far.settle_margin, 0.25, 0.01);
+  EXPECT_FALSE(far.settle_marginal);
+  // The moving deposit: 10 % of the approach speed against the 2 % allowed.
+  const LoadFigures moving = run(impact(10.0, 1.0, 1.2, 100.0, 20.0, 0.2));
+  EXPECT_NEAR(*moving.settle_margin, 0.2, 0.01);
+  EXPECT_FALSE(run(impact(0.15, 0.05, 0.1, 100.0, 20.0, 0.0)).settle_margin);
+}

@@ -6,6 +6,8 @@
 #include <set>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "pierflow/report/atomic_file.hpp"
 #include "report_scratch_dir.hpp"
 #include "study.hpp"
@@ -122,12 +124,12 @@ TEST(StudyTable, WritesCsvMarkdownAndSvg) {
   const std::vector<std::string> runs = lines(report::read_file(dir / "study.csv"));
   ASSERT_EQ(runs.size(), 6u);
   EXPECT_EQ(runs[0],
-            "group,kernel,h_over_dx,eta_max_Pa_s,dx_m,particles_fluid,particles_boundary,steps,"
+            "group,kernel,h_over_dx,eta_max_Pa_s,solver_tolerance_g,dx_m,particles_fluid,particles_boundary,steps,"
             "wall_time_s,cpu_time_s,complete,run_dir,a_N,a_N_change_vs_finest,a_N_error_vs_"
             "extrapolated,b_m,"
             "b_m_change_vs_finest,b_m_error_vs_extrapolated");
   // dx 0.04 of g1: A = 1.0016, +0.15 % against the finest 1.0001, +0.16 % against f0 = 1.
-  EXPECT_EQ(runs[1].rfind("g1,cubic-spline,1.3,default,0.04,16,32,25,1.000,0.500,true,", 0), 0u)
+  EXPECT_EQ(runs[1].rfind("g1,cubic-spline,1.3,default,,0.04,16,32,25,1.000,0.500,true,", 0), 0u)
       << runs[1];
   EXPECT_NE(runs[1].find(",1.0016,0.00149985,0.0016,5,0.111111,"), std::string::npos) << runs[1];
   // The finest run of g1 against itself: 0; B of the finest: 0 against the finest, no f0.
@@ -275,4 +277,31 @@ TEST(StudyRungs, GroupNamesTellCloseCapsApart) {
   for (const RunRequest& rung : rungs) groups.insert(study_group_name(r, prepare_run(rung)));
   EXPECT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups.count("cubic-spline, h/dx 1.3, eta_max 1000.2 Pa s"), 1u);
+}
+
+// `--solver-tolerance 1e-3,1e-5`: a group per tolerance, each rung labelled and requesting its
+// tolerance, group names that give it; a tolerance given twice is refused.
+TEST(StudyRungs, SolverToleranceAxisMakesAGroupPerTolerance) {
+  StudyRequest r = tiny_tank_ladder();
+  r.implicit_tolerance = {1e-3, 1e-5};
+  std::vector<RunRequest> rungs = study_rungs(r);
+  ASSERT_EQ(rungs.size(), 4u);
+  hold_caps_within_groups(r, rungs);
+  const char* labels[] = {"dx0.025-tol0.001", "dx0.02-tol0.001", "dx0.025-tol1e-05",
+                          "dx0.02-tol1e-05"};
+  std::set<std::string> groups;
+  for (std::size_t k = 0; k < rungs.size(); ++k) {
+    EXPECT_EQ(rungs[k].out_dir, fs::path("study") / labels[k]);
+    EXPECT_EQ(*rungs[k].implicit_tolerance, k < 2 ? 1e-3 : 1e-5);
+    const PreparedRun prepared = prepare_run(rungs[k]);
+    EXPECT_EQ(prepared.scene.settings.implicit_tolerance, k < 2 ? 1e-3 : 1e-5);
+    groups.insert(study_group_name(r, prepared));
+  }
+  EXPECT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups.count("cubic-spline, h/dx 1.3, eta_max " +
+                         fmt::format("{}", prepare_run(rungs[0]).scene.settings.eta_max_Pa_s) +
+                         " Pa s, solver tolerance 1e-05 g"),
+            1u);
+  r.implicit_tolerance = {1e-4, 1e-4};
+  EXPECT_THROW(study_rungs(r), InputError);
 }

@@ -21,6 +21,11 @@ namespace pierflow::assess {
 // A window mean and range both below zero_fraction_of_peak x peak count as settled whatever
 // their relative spread (practically no debris rests against the pier); the static load is then
 // that small mean and no amplification is given.
+// The settle margin is the factor by which the record passes the test's tightest criterion (the
+// allowed band over the force's largest departure from its mean, or over the zero-load bound's
+// figure when that route passes; the rest velocity over the window's): above 1 it settled, below
+// 1 it did not. A verdict within a factor marginal_factor of the threshold either way is
+// marginal: a run perturbed by rounding may give the other one.
 struct SettleCriteria {
   double window_fraction = 0.2;
   double min_window_s = 0.1;
@@ -28,7 +33,10 @@ struct SettleCriteria {
   double band_fraction = 0.10;
   double rest_velocity_fraction = 0.02;
   double zero_fraction_of_peak = 0.02;
+  double marginal_factor = 2.0;
 };
+
+inline constexpr double kSettleMarginCap = 1000.0;
 
 struct LoadFigures {
   bool reached = false;         // the flow reached the pier (some non-zero force)
@@ -53,6 +61,10 @@ struct LoadFigures {
   std::size_t window_begin = 0;          // first sample of the static window
   std::optional<double> settled_from_s;  // from when the filtered force stays in the band
   std::vector<std::string> not_settled_reasons;
+  // The settle margin (above), unless the record is too short to judge; at most
+  // kSettleMarginCap (a force constant over the window with no fluid moving near the pier).
+  std::optional<double> settle_margin;
+  bool settle_marginal = false;  // settle_margin within marginal_factor of 1 either way
   std::optional<double> amplification;  // peak / static, unless static is practically zero
   std::string amplification_note;       // why there is none, if none
   std::vector<double> filtered_N;       // the filtered force, one value per sample

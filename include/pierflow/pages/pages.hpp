@@ -60,4 +60,9 @@ void write_batch_index(const std::vector<BatchEntry>& entries, const std::string
 // "1.23 kN" or "456 N"; "-" for no value.
 std::string format_force(std::optional<double> N);
 
+// How firmly a load record passes or fails the settle test (docs/assessment.md §1): "settle
+// margin 13", or for a marginal verdict "settle margin 1.3: marginal, a perturbed run may not
+// settle" (or "may settle"); "" when the record is too short to judge.
+std::string settle_margin_text(const assess::LoadFigures& L);
+
 }  // namespace pierflow::pages
