@@ -1,4 +1,4 @@
-# One static library per pipeline stage (DESIGN.md); src/app wires them into the program.
+# One static library per pipeline stage (README.md); src/app wires them into the program.
 add_subdirectory(sph)
 add_subdirectory(scene)
 add_subdirectory(report)

@@ -332,8 +332,8 @@ std::vector<std::string> series_comments(const PreparedRun& run) {
   std::vector<std::string> lines{
       fmt::format("pierflow pier series, site {}", run.site.name),
       fmt::format("series format {} (docs/output-format.md)", probe::kSeriesFormat),
-      "F*_N: force of the debris on the pier (MODEL.md eq. 22), N; x downstream (streamwise), "
-      "z up",
+      "F*_N: force of the debris on the pier (docs/theory.md eq. 22), N; x downstream "
+      "(streamwise), z up",
       "v*_m_s: Shepard-weighted fluid velocity around the pier (eq. 23), m/s; v_impact_m_s its "
       "magnitude; nan = no fluid near the pier",
       "face_*: the same sum over the pier particles of the impact face (outline normal against "

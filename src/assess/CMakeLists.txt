@@ -1,5 +1,5 @@
 # Assessment stage: reads a run directory (never the solver) and derives the loads, empirical
-# cross-checks, vacuum zone, deposit, regime, risk and recommendations (ASSESSMENT.md).
+# cross-checks, vacuum zone, deposit, regime, risk and recommendations (docs/assessment.md).
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(pierflow_assess STATIC

@@ -15,8 +15,8 @@ namespace {
 
 using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kLowerCriticalRe = 2320.0;   // MODEL.md §7
-constexpr double kUpperCriticalRe = 13800.0;  // MODEL.md §7
+constexpr double kLowerCriticalRe = 2320.0;   // docs/theory.md eq. 24
+constexpr double kUpperCriticalRe = 13800.0;  // docs/theory.md eq. 24
 
 std::span<const double> column(const RunRecord& r, const std::string& name) {
   const auto it = std::find(r.columns.begin(), r.columns.end(), name);
@@ -179,8 +179,8 @@ std::vector<CrossCheck> cross_checks(const PierAssessment& p, const RunRecord& r
     c.estimate_N = *p.boulder_force_N;
     c.compared_with = "none";
     c.note =
-        "block stones are not in the continuum model (MODEL.md §8); the boulder is taken to "
-        "travel at the approach velocity of the flow";
+        "block stones are not in the continuum model (docs/assessment.md §9); the boulder is "
+        "taken to travel at the approach velocity of the flow";
     out.push_back(std::move(c));
   }
   return out;
@@ -307,7 +307,7 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
         "Smagorinsky sub-particle-scale eddy viscosity (docs/scenes.md), which adds the "
         "dissipation of the unresolved eddies to the Bingham model; it is a closure of the "
         "smallest scales, not a calibrated turbulence model of debris flow, so the run-out and "
-        "the vacuum-zone closure keep more uncertainty than the peak load (MODEL.md §7; "
+        "the vacuum-zone closure keep more uncertainty than the peak load (docs/theory.md §1; "
         "docs/accuracy.md compares flume case 1 with and without it).",
         r.reynolds, kLowerCriticalRe, r.verdict);
   } else if (r.verdict != "laminar") {
@@ -316,7 +316,7 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
         "here has no turbulent (Reynolds) stresses and dissipates too little in this range: after "
         "the impact the simulated flow likely spreads too far and too fast, and the wake refills "
         "too quickly. Treat the run-out, the vacuum-zone closure and the dynamic phase with "
-        "caution; the peak load is less affected (MODEL.md §7).",
+        "caution; the peak load is less affected (docs/theory.md §1).",
         r.reynolds, kLowerCriticalRe, r.verdict);
   }
   return r;

@@ -22,8 +22,8 @@ std::vector<Rule> make_table() {
   // --- Blockage: each rule adds points; 0 = low, 1-2 = medium, 3 or more = high.
   t.push_back(
       {"blockage-viscous", Topic::blockage, "debris class viscous",
-       "Liang et al. 2021 (MODEL.md §8): viscous flows pile up around the pier and the deposit can "
-       "block the opening",
+       "Liang et al. 2021 (docs/assessment.md §9): viscous flows pile up around the pier and the "
+       "deposit can block the opening",
        1, [](const RuleInputs& in) { return in.reached && in.debris_class == "viscous"; },
        [](const RuleInputs&) {
          return std::string("viscous debris piles up around the pier and can block the opening");
@@ -31,8 +31,8 @@ std::vector<Rule> make_table() {
        [](const RuleInputs& in) { return fmt::format("debris class {}", in.debris_class); }});
   t.push_back(
       {"blockage-low-froude", Topic::blockage, "Fr < 1 at the pier",
-       "ASSESSMENT.md §3 candidate; subcritical flow decelerates at the pier and deposits "
-       "(Liang et al. 2021: Fr falls and the deposit thickens as viscosity rises)",
+       "candidate rule (docs/assessment.md §6); subcritical flow decelerates at the pier and "
+       "deposits (Liang et al. 2021: Fr falls and the deposit thickens as viscosity rises)",
        1, [](const RuleInputs& in) { return in.reached && in.froude && *in.froude < kLowFroude; },
        [](const RuleInputs&) {
          return std::string(
@@ -59,7 +59,7 @@ std::vector<Rule> make_table() {
                             in.deposit_at_pier_m, kThickDepositOverDepth, in.flow_depth_m);
        }});
   t.push_back({"blockage-boulder-high", Topic::blockage, "opening / design boulder < 1.5",
-               "ASSESSMENT.md §3 candidate range 1.5-2 (could not be confirmed against a code)", 3,
+               "candidate range 1.5-2 (not confirmed against a code; docs/assessment.md §6)", 3,
                [](const RuleInputs& in) {
                  return boulder_ratio_known(in) &&
                         opening_over_boulder(in) < kOpeningOverBoulderHigh;
@@ -73,7 +73,7 @@ std::vector<Rule> make_table() {
                                     kOpeningOverBoulderHigh);
                }});
   t.push_back({"blockage-boulder-medium", Topic::blockage, "1.5 <= opening / design boulder < 2",
-               "ASSESSMENT.md §3 candidate range 1.5-2 (could not be confirmed against a code)", 1,
+               "candidate range 1.5-2 (not confirmed against a code; docs/assessment.md §6)", 1,
                [](const RuleInputs& in) {
                  if (!boulder_ratio_known(in)) return false;
                  const double r = opening_over_boulder(in);
@@ -101,8 +101,8 @@ std::vector<Rule> make_table() {
   t.push_back(
       {"clearance-short", Topic::clearance,
        "deck clearance < deposit + run-up height + freeboard (0.5 m)",
-       "ASSESSMENT.md §3; Liang et al. 2021 (MODEL.md §8: reserve clearance for viscous flows); "
-       "freeboard 0.5 m is a pierflow default, to be set by the governing code",
+       "docs/assessment.md §6; Liang et al. 2021 (docs/assessment.md §9: reserve clearance for "
+       "viscous flows); freeboard 0.5 m is a pierflow default, to be set by the governing code",
        0,
        [](const RuleInputs& in) {
          return in.reached && in.deck_clearance_m &&
@@ -143,8 +143,8 @@ std::vector<Rule> make_table() {
       {"foundation-scour-strengthen", Topic::foundation,
        "low-viscous class, Fr >= 1, turbulent or transitional at the pier, vacuum zone that "
        "forms and closes within the run",
-       "Liang et al. 2021 (MODEL.md §8): turbulence at the impact face of low-viscous flows "
-       "intensifies erosion at the foundation",
+       "Liang et al. 2021 (docs/assessment.md §9): turbulence at the impact face of low-viscous "
+       "flows intensifies erosion at the foundation",
        0,
        [](const RuleInputs& in) {
          return in.reached && in.debris_class == "low-viscous" && in.froude &&
@@ -231,8 +231,9 @@ std::vector<Rule> make_table() {
   // --- Protection of the pier.
   t.push_back(
       {"protection-casing", Topic::protection, "the flow reaches the pier",
-       "ASSESSMENT.md §3; Liang et al. 2021 (MODEL.md §8: anti-collision protection)", 0,
-       [](const RuleInputs& in) { return in.reached; },
+       "docs/assessment.md §6; Liang et al. 2021 (docs/assessment.md §9: anti-collision "
+       "protection)",
+       0, [](const RuleInputs& in) { return in.reached; },
        [](const RuleInputs& in) {
          return fmt::format(
              "fit an anti-collision casing or cushion on the impact face from the bed up to at "
@@ -246,7 +247,8 @@ std::vector<Rule> make_table() {
        }});
   t.push_back({"protection-nose", Topic::protection,
                "pier nose square (rectangle) or long axis more than 5 deg off the flow",
-               "HEC-18 K1/K2 (square noses and skew raise scour and load); ASSESSMENT.md §3", 0,
+               "HEC-18 K1/K2 (square noses and skew raise scour and load); docs/assessment.md §6",
+               0,
                [](const RuleInputs& in) {
                  const bool skewed =
                      in.pier_shape != "cylinder" &&
@@ -262,8 +264,8 @@ std::vector<Rule> make_table() {
                }});
   t.push_back(
       {"protection-boulder", Topic::protection, "the site gives a design boulder",
-       "GEO Report 270 (Kwan 2012) Hertz boulder impact; MODEL.md §8 (boulders are not in the "
-       "continuum model)",
+       "GEO Report 270 (Kwan 2012) Hertz boulder impact; docs/assessment.md §9 (boulders are not "
+       "in the continuum model)",
        0, [](const RuleInputs& in) { return in.reached && in.boulder_force_N.has_value(); },
        [](const RuleInputs& in) {
          return fmt::format(

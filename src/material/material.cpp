@@ -1,4 +1,4 @@
-// Unit-weight mapping of docs/material.md: the study's rows (MODEL.md §1) reproduced exactly,
+// Unit-weight mapping of docs/material.md: the study's rows (Liang et al. 2021) reproduced exactly,
 // viscosity interpolated in log space and friction linearly in density between them, the end
 // segments continued beyond them.
 #include "pierflow/material/material.hpp"

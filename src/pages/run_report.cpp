@@ -160,8 +160,8 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
       escape_xml(pier_headline(p)), escape_xml(pier_detail(p)));
   h += "<div class=\"card todo\"><h3>What to do</h3>" +
        findings_list(p.risk.recommendations, true) + "</div>\n</div>\n";
-  h += "<p><b>Simulated</b> (3-D SPH, continuum Bingham debris, MODEL.md): the force and impact "
-       "velocity series, the vacuum zone, the deposit and the run-up. <span "
+  h += "<p><b>Simulated</b> (3-D SPH, continuum Bingham debris, docs/theory.md): the force and "
+       "impact velocity series, the vacuum zone, the deposit and the run-up. <span "
        "class=\"emp\">Empirical</span> "
        "(formulas from the literature, not simulated): the cross-check loads, the boulder impact, "
        "the empirical run-up and the HEC-18 local scour. Block stones are not in the continuum "
@@ -255,8 +255,8 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
 
   h += "<h2>Flow regime</h2>\n";
   h += fmt::format(
-      "<p>Re = v rho h / eta_b = {:.3g} (eta_b = {:g} Pa s, MODEL.md eq. 24), Fr = v / sqrt(g h) = "
-      "{:.3g}: <b>{}</b> (laminar below 2320, turbulent above 13,800). {}</p>\n",
+      "<p>Re = v rho h / eta_b = {:.3g} (eta_b = {:g} Pa s, docs/theory.md eq. 24), Fr = v / "
+      "sqrt(g h) = {:.3g}: <b>{}</b> (laminar below 2320, turbulent above 13,800). {}</p>\n",
       p.regime.reynolds, p.regime.eta_Pa_s, p.regime.froude, escape_xml(p.regime.verdict),
       escape_xml(p.regime.note));
 

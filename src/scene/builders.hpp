@@ -33,7 +33,7 @@ struct Layout {
   }
 };
 
-// MODEL.md §6 flume: release tank, inclined trough, walled platform (piers: add_piers).
+// Flume of docs/scenes.md: release tank, inclined trough, walled platform (piers: add_piers).
 Layout flume_layout(const site::FlumeScene& flume, double dx_m, const SceneOptions& options);
 // Rectangular tank: column against the upstream wall, optional still layer (piers: add_piers).
 Layout tank_layout(const site::TankScene& tank, double dx_m, const SceneOptions& options);

@@ -1,4 +1,4 @@
-// The study's flume (MODEL.md §6, docs/scenes.md): release tank and trough on one lattice tilted
+// The study's flume (docs/scenes.md, the flume): release tank and trough on one lattice tilted
 // by the bed slope, platform and its walls on the scene's axis-aligned lattice.
 #include <algorithm>
 #include <cmath>

@@ -71,8 +71,8 @@ Requests requests_of(const site::Simulation& sim, const SceneOptions& o) {
 std::string closure_reason(const sph::SolverSettings& s, const RegimeEstimate& re,
                            const Requests& asked) {
   const std::string estimate = fmt::format(
-      "estimated Re = v0 rho L0 / eta_b = {:.3g} (MODEL.md eq. 24; v0 = {:.3g} m/s free fall, "
-      "L0 = {:.3g} m Ritter depth, eta_b = {:g} Pa s)",
+      "estimated Re = v0 rho L0 / eta_b = {:.3g} (docs/theory.md eq. 24; v0 = {:.3g} m/s free "
+      "fall, L0 = {:.3g} m Ritter depth, eta_b = {:g} Pa s)",
       re.reynolds, re.speed_m_s, re.depth_m, s.eta_b_Pa_s);
   const std::string model = fmt::format(
       "Smagorinsky eddy viscosity (C_s dx)^2 |S| with C_s = {:g} (Dalrymple & Rogers 2006)",
@@ -87,11 +87,11 @@ std::string closure_reason(const sph::SolverSettings& s, const RegimeEstimate& r
   }
   if (s.smagorinsky_cs > 0.0)
     return fmt::format(
-        "auto: {} exceeds the lower critical {:g} (MODEL.md §7): the laminar model "
+        "auto: {} exceeds the lower critical {:g} (docs/theory.md §1): the laminar model "
         "under-dissipates, so the run adds the {}",
         estimate, kLowerCriticalReynolds, model);
   return fmt::format(
-      "auto: {} is below the lower critical {:g} (MODEL.md §7): laminar, the Bingham "
+      "auto: {} is below the lower critical {:g} (docs/theory.md §1): laminar, the Bingham "
       "model holds without a closure",
       estimate, kLowerCriticalReynolds);
 }
@@ -130,7 +130,7 @@ std::string artificial_viscosity_reason(const sph::SolverSettings& s, const Requ
   if (asked.alpha) {
     return fmt::format(
         "explicitly off (alpha = 0) by {}: the physical viscosity of the material dissipates "
-        "(MODEL.md §1 has no artificial term)",
+        "(the material law of docs/theory.md §1 has no artificial term)",
         asked.alpha_by);
   }
   if (alpha > 0.0) {
@@ -140,8 +140,8 @@ std::string artificial_viscosity_reason(const sph::SolverSettings& s, const Requ
         "10 = {:.3g} m^2/s of that term (docs/scenes.md)",
         alpha, nu, artificial_kinematic_viscosity(s, alpha));
   }
-  return "not requested: the physical viscosity of the material dissipates (MODEL.md §1 has no "
-         "artificial term)";
+  return "not requested: the physical viscosity of the material dissipates (the material law of "
+         "docs/theory.md §1 has no artificial term)";
 }
 
 std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
@@ -151,14 +151,14 @@ std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
   out.push_back(
       {"viscous_stress",
        s.eta_b_Pa_s > 0.0 || s.friction > 0.0 || s.cohesion_Pa > 0.0 || s.smagorinsky_cs > 0.0,
-       fmt::format("Bingham viscosity eta_b = {:g} Pa s of the material (MODEL.md "
+       fmt::format("Bingham viscosity eta_b = {:g} Pa s of the material (docs/theory.md "
                    "eq. 1), no-slip walls (Morris et al. 1997)",
                    s.eta_b_Pa_s)});
   const bool yield = s.friction > 0.0 || s.cohesion_Pa > 0.0;
   out.push_back(
       {"yield_stress", yield,
        yield ? fmt::format("Drucker-Prager yield stress tau_y = c + mu max(p, 0) with mu = {:g}, "
-                           "c = {:g} Pa (MODEL.md eq. 6); Papanastasiou m = {:g} s, cap "
+                           "c = {:g} Pa (docs/theory.md eq. 6); Papanastasiou m = {:g} s, cap "
                            "eta_max = {:g} Pa s",
                            s.friction, s.cohesion_Pa, s.papanastasiou_m_s, s.eta_max_Pa_s)
              : std::string("the material has neither friction nor cohesion: the flow is "
@@ -182,7 +182,7 @@ std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
                          "the shortest")});
   out.push_back({"boundary_repulsion", true,
                  fmt::format("eq. 19 on {} (groups {}), where fast sparse fluid meets the floor "
-                             "(MODEL.md §3): D_r = {:.4g} m/s^2, l0 = dx = {:g} m",
+                             "(docs/theory.md §3): D_r = {:.4g} m/s^2, l0 = dx = {:g} m",
                              layout.floor_description, group_list(layout.floor_groups),
                              s.repulsion_D_m_s2, s.repulsion_l0_m)});
   out.push_back({"artificial_viscosity", s.artificial_viscosity_alpha > 0.0,
@@ -247,7 +247,7 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
   s.cohesion_Pa = material.cohesion_Pa;
   const double g = material::kGravity_m_s2;
   s.gravity_m_s2 = {0.0, 0.0, -g};
-  // MODEL.md §4: c0 = 10 x the expected largest speed, free fall from the release top.
+  // docs/theory.md eq. 5: c0 = 10 x the expected largest speed, free fall from the release top.
   scene.expected_max_speed_m_s = std::sqrt(2.0 * g * layout.drop_height_m);
   s.c0_m_s = 10.0 * scene.expected_max_speed_m_s;
   s.papanastasiou_m_s = options.papanastasiou_m_s.value_or(kDefaultPapanastasiou_m_s);
@@ -275,7 +275,7 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
   for (std::uint16_t grp : layout.floor_groups) s.repulsive_groups |= std::uint64_t{1} << grp;
   s.shepard_interval = site.simulation.shepard_interval;
 
-  // Flow regime at the pier before the run (MODEL.md §7) and the closure it calls for.
+  // Flow regime at the pier before the run (docs/theory.md eq. 24) and the closure it calls for.
   scene.regime.speed_m_s = scene.expected_max_speed_m_s;
   scene.regime.depth_m = 4.0 / 9.0 * h0;
   scene.regime.reynolds = s.eta_b_Pa_s > 0.0 ? scene.regime.speed_m_s * s.rho0_kg_m3 *

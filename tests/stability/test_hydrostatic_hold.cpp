@@ -49,8 +49,8 @@ TEST_P(StabilityHold, LongHydrostaticHoldDoesNotCreep) {
   box.scene = site::TankScene{L, L, H + 2 * dx, 0.1 * L, L, H, 0.0};
   const scene::Scene no_piers;
   const stability::Container container(box, no_piers);
-  // Still water: the density stays within the 1 % of weak compressibility (MODEL.md §4), 2 %
-  // while the lattice settles.
+  // Still water: the density stays within the 1 % of weak compressibility (docs/theory.md
+  // eq. 5), 2 % while the lattice settles.
   const stability::Bounds bounds{0.01, 1e-3, 0.5};
   const stability::Bounds start_up{0.02, 1e-3, 0.5};
 

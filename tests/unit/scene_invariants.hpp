@@ -88,7 +88,7 @@ inline void expect_scene_invariants(
   EXPECT_EQ(under_floor, 0u) << "fluid particles below the floor or bed";
   EXPECT_EQ(in_pier, 0u) << "fluid particles in a pier or closer than dx/2 to it";
 
-  // Every particle inside the domain; c0 from the speed estimate (MODEL.md §4).
+  // Every particle inside the domain; c0 from the speed estimate (docs/theory.md eq. 5).
   const sph::Domain& d = scene.settings.domain;
   for (std::size_t i = 0; i < p.size(); ++i) {
     ASSERT_TRUE(p.x[i] > d.lo[0] && p.x[i] < d.hi[0] && p.y[i] > d.lo[1] && p.y[i] < d.hi[1] &&

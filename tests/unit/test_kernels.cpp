@@ -1,4 +1,4 @@
-// Kernel property tests, run over every kernel (MODEL.md §2).
+// Kernel property tests, run over every kernel (docs/theory.md §2).
 #include <gtest/gtest.h>
 
 #include <cmath>

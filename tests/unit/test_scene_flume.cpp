@@ -1,4 +1,4 @@
-// The study's flume (MODEL.md §6) as a scene: counts, release volume, and the invariants of
+// The study's flume (docs/scenes.md) as a scene: counts, release volume, and the invariants of
 // scene_invariants.hpp at two spacings.
 #include <gtest/gtest.h>
 
@@ -80,7 +80,7 @@ TEST_P(FlumeCase1, MatchesTheReleaseAndHoldsTheInvariants) {
     EXPECT_LT(p.x[i], -flume.trough_length_m);
     EXPECT_EQ(p.vx[i], 0.0);
   }
-  // The settings the study's numerics call for (MODEL.md §1, §3, §4).
+  // The settings the study's numerics call for (docs/theory.md §1, §3, §4).
   const auto& s = scene.settings;
   EXPECT_EQ(s.dx_m, dx);
   EXPECT_EQ(s.rho0_kg_m3, c.material.density_kg_m3);
@@ -152,8 +152,8 @@ TEST(FlumeOptions, ArtificialViscosityOnlyWhenAsked) {
 
 }  // namespace
 
-// MODEL.md §7: the dilute case 1 is turbulent at the pier, the viscous case 4 laminar; `auto`
-// takes the closure for exactly the first, and on / off override the estimate.
+// docs/theory.md eq. 24: the dilute case 1 is turbulent at the pier, the viscous case 4 laminar;
+// `auto` takes the closure for exactly the first, and on / off override the estimate.
 TEST(FlumeOptions, ClosureFollowsTheReynoldsNumber) {
   auto closure = [](const ps::Scene& scene) {
     for (const ps::EffectDecision& e : scene.effects)

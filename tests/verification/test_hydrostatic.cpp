@@ -1,5 +1,5 @@
-// Hydrostatic tank in 3-D with dynamic-boundary walls (MODEL.md §3): after settling the pressure
-// follows rho0 g depth, no particle leaves the tank and the kinetic energy decays.
+// Hydrostatic tank in 3-D with dynamic-boundary walls (docs/theory.md §3): after settling the
+// pressure follows rho0 g depth, no particle leaves the tank and the kinetic energy decays.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #pragma once
-// The assessment of one run directory (ASSESSMENT.md): reads what the run wrote (summary.json,
-// parameters.json, site.yaml, series.csv, the deposit grids and the snapshots; never anything of
-// the solver) and turns it into the figures an engineer signs off on.
+// The assessment of one run directory (docs/assessment.md): reads what the run wrote
+// (summary.json, parameters.json, site.yaml, series.csv, the deposit grids and the snapshots;
+// never anything of the solver) and turns it into the figures an engineer signs off on.
 //
 //   load_run()      run directory -> RunRecord (the files, parsed)
 //   assess_run()    RunRecord -> Assessment (loads on the impact face and the whole pier,

@@ -1,8 +1,8 @@
 #pragma once
 // Empirical debris-flow load formulas used as cross-checks beside the simulated loads
-// (ASSESSMENT.md §1, §3). Each is a small stateless law in SI units with its source; where the
-// coefficient could not be checked against the primary source, docs/assessment.md says so.
-// None of them is simulated: they are printed beside the simulation, labelled empirical.
+// (docs/assessment.md §2, §4, §5). Each is a small stateless law in SI units with its source;
+// where the coefficient could not be checked against the primary source, docs/assessment.md says
+// so. None of them is simulated: they are printed beside the simulation, labelled empirical.
 #include <cmath>
 
 namespace pierflow::assess::empirical {
@@ -80,7 +80,7 @@ inline double hec18_scour_m(double k1, double k2, double k3, double width_m, dou
          std::pow(froude, 0.43);
 }
 
-// Reynolds number of the flow, Re = v rho L / eta (MODEL.md eq. 24; L the flow depth).
+// Reynolds number of the flow, Re = v rho L / eta (docs/theory.md eq. 24; L the flow depth).
 inline double reynolds(double v_m_s, double rho_kg_m3, double length_m, double eta_Pa_s) {
   return v_m_s * rho_kg_m3 * length_m / eta_Pa_s;
 }

@@ -27,7 +27,8 @@ struct PlanBox {
 };
 PlanBox bounding_box(const PierFootprint& pier);
 
-// Width of the footprint seen by a flow along +x (normal to the flow), m: D of ASSESSMENT.md.
+// Width of the footprint seen by a flow along +x (normal to the flow), m: D of
+// docs/assessment.md §2.
 double projected_width_m(const PierFootprint& pier);
 
 // The outline as a closed polygon (for drawing), counter-clockwise.

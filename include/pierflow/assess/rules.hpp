@@ -1,6 +1,6 @@
 #pragma once
-// Risks and recommendations as data (ASSESSMENT.md §3): one table of rules, each with its topic,
-// the condition that triggers it, what it says, which figure triggered it and where its
+// Risks and recommendations as data (docs/assessment.md §6): one table of rules, each with its
+// topic, the condition that triggers it, what it says, which figure triggered it and where its
 // threshold comes from. docs/assessment.md mirrors the table.
 #include <functional>
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
-// The vacuum zone (MODEL.md §8): the dry wake in the lee of a pier, found on the plan-view
-// thickness grids of a run. Pure functions of the grids.
+// The vacuum zone (docs/assessment.md §3): the dry wake in the lee of a pier, found on the
+// plan-view thickness grids of a run. Pure functions of the grids.
 //
 // A cell is wet when its equivalent fluid thickness is at least `wet_threshold_m`; cells
 // without a value (inside a pier) are neither. The wake is followed station by station (one

@@ -1,6 +1,6 @@
 #pragma once
 // Debris-flow material: the debris classes, the study's rheology table and the mapping from a
-// class and a unit weight to the Bingham / Drucker-Prager parameters of MODEL.md §1
+// class and a unit weight to the Bingham / Drucker-Prager parameters of docs/theory.md §1
 // (docs/material.md explains every number here and where it comes from).
 //
 // This stage takes plain values; it knows nothing of site files.
@@ -12,10 +12,10 @@
 
 namespace pierflow::material {
 
-// Gravitational acceleration used to turn unit weight into density, m/s^2 (MODEL.md §1).
+// Gravitational acceleration used to turn unit weight into density, m/s^2 (docs/material.md).
 inline constexpr double kGravity_m_s2 = 9.81;
 
-// Debris classes of Chinese practice (ASSESSMENT.md §4), by behaviour of the flow.
+// Debris classes of Chinese practice (docs/material.md), by behaviour of the flow.
 enum class DebrisClass { low_viscous, sub_viscous, viscous };
 
 // Site-file spelling of each class, indexed by the enum value.
@@ -47,7 +47,7 @@ inline constexpr std::array<ClassBand, 3> kClassBands = {{
 // Below this unit weight Chinese practice regards a flow as a flood, not a debris flow, kN/m^3.
 inline constexpr double kFloodBelow_kN_m3 = 13.0;
 
-// One row of the study's material table (MODEL.md §1; Liang et al. 2021).
+// One row of the study's material table (docs/material.md; Liang et al. 2021).
 struct StudyRow {
   std::string_view case_name;
   double density_kg_m3;
@@ -61,9 +61,9 @@ inline constexpr std::array<StudyRow, 4> kStudyRows = {{
     {"#3", 1675.0, 0.50, 0.16, DebrisClass::sub_viscous},
     {"#4", 1910.0, 1.00, 0.22, DebrisClass::viscous},
 }};
-// Cohesion given by the mapping, Pa: the study gives none (MODEL.md §1, a choice).
+// Cohesion given by the mapping, Pa: the study gives none (docs/material.md, a choice).
 inline constexpr double kMappedCohesion_Pa = 0.0;
-// Unit weights of the flows in the study's laboratory tests, kN/m^3 (MODEL.md §6).
+// Unit weights of the flows in the study's laboratory tests, kN/m^3 (docs/material.md).
 inline constexpr Interval kLabUnitWeight_kN_m3 = {11.0, 19.0};
 // Accepted input. Lighter than clear water is impossible for a water-sediment mixture; heavier
 // than 30 kN/m^3 is beyond any natural debris flow. The viscosity range starts at that of water

@@ -1,5 +1,5 @@
 #pragma once
-// Pier probes at a fixed sampling rate (MODEL.md §5): the force of the debris on each pier
+// Pier probes at a fixed sampling rate (docs/theory.md §8): the force of the debris on each pier
 // (eq. 22), split by pier particle into the loads a pier is designed for (pier_loads.hpp), and
 // the Shepard-weighted impact velocity around it (eq. 23), streamed to a CSV series
 // (docs/output-format.md, `series.csv`).
@@ -22,7 +22,7 @@
 
 namespace pierflow::probe {
 
-// The study's sampling rate, Hz (MODEL.md §5).
+// The study's sampling rate, Hz (docs/theory.md §8).
 inline constexpr double kSampleRate_Hz = 1000.0;
 
 // Version of the series' columns (docs/output-format.md): 1 had, per pier, the net force and the

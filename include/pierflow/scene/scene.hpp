@@ -1,7 +1,7 @@
 #pragma once
-// The scene stage (DESIGN.md): from a checked site and its resolved material to a ready-to-run
-// SPH problem: fluid, wall, floor and pier particles with their wall normals and depths, the
-// solver settings, and the effects the run switches on with the reason for each
+// The scene stage (README.md, docs/scenes.md): from a checked site and its resolved material to a
+// ready-to-run SPH problem: fluid, wall, floor and pier particles with their wall normals and
+// depths, the solver settings, and the effects the run switches on with the reason for each
 // (docs/scenes.md). Nothing here knows of YAML.
 #include <array>
 #include <cstdint>
@@ -33,7 +33,7 @@ struct PierRegion {
   double top_z_m = 0.0;   // top surface as built: base + (whole layers of dx nearest height_m)
 };
 
-// The Reynolds number the scene expects at the pier, before any run (MODEL.md eq. 24):
+// The Reynolds number the scene expects at the pier, before any run (docs/theory.md eq. 24):
 // Re = v0 rho L0 / eta_b with v0 the free-fall speed c0 is derived from and L0 the Ritter (1892)
 // dam-break depth 4/9 H0 of the deepest released column H0.
 struct RegimeEstimate {
@@ -42,7 +42,7 @@ struct RegimeEstimate {
   double reynolds = 0.0;   // infinite for an inviscid material
 };
 
-// MODEL.md §7: below it the flow is laminar, and the laminar Bingham model holds.
+// docs/theory.md eq. 24: below it the flow is laminar, and the laminar Bingham model holds.
 inline constexpr double kLowerCriticalReynolds = 2320.0;
 // Dalrymple & Rogers (2006): C_s = 0.12 with the particle spacing as filter width.
 inline constexpr double kSmagorinskyConstant = 0.12;
@@ -56,7 +56,7 @@ struct Scene {
   std::vector<EffectDecision> effects;
   // Name of each boundary group, indexed by group id (0 = "fluid").
   std::vector<std::string> group_names;
-  // The flow-speed estimate c0 was derived from, c0 = 10 x it (MODEL.md §4), m/s.
+  // The flow-speed estimate c0 was derived from, c0 = 10 x it (docs/theory.md eq. 5), m/s.
   double expected_max_speed_m_s = 0.0;
   // Box over the platform (flume) or the tank floor where deposit and wake grids are taken:
   // plan extent, from the floor surface up to the wall top, m.
@@ -71,8 +71,8 @@ struct Scene {
 
 struct SceneOptions {
   std::optional<double> dx_m;  // particle spacing; overrides site.simulation.dx_m
-  int wall_layers = 2;         // boundary layers of walls and floors (MODEL.md §3)
-  int pier_layers = 3;         // boundary layers of each pier (MODEL.md §3)
+  int wall_layers = 2;         // boundary layers of walls and floors (docs/theory.md §3)
+  int pier_layers = 3;         // boundary layers of each pier (docs/theory.md §3)
   // Overrides of the site's simulation.artificial_viscosity_alpha and turbulence_closure, for
   // tests, benchmarks and the plan's calibration; unset = the site's. The Monaghan (1992) alpha
   // is not negative, 0 = off; left unset by the site too, the scene chooses: kNoiseDampingAlpha
@@ -80,7 +80,8 @@ struct SceneOptions {
   // else none.
   std::optional<double> artificial_viscosity_alpha;
   std::optional<site::TurbulenceClosure> closure;
-  // Regularisation of the yield stress (MODEL.md §1); unset = the defaults of docs/scenes.md.
+  // Regularisation of the yield stress (docs/theory.md §1); unset = the defaults of
+  // docs/scenes.md.
   std::optional<double> papanastasiou_m_s;
   std::optional<double> eta_max_Pa_s;
   // How the viscous term is stepped, and the implicit solve's tolerance; unset = the scene's

@@ -3,7 +3,7 @@
 // every default applied and every value checked. Nothing here refers to YAML.
 //
 // The member initialisers are the defaults of the site file: FlumeScene{} is the study's flume
-// (MODEL.md §6) and Pier{} its pier.
+// (docs/scenes.md, the flume) and Pier{} its pier.
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -21,7 +21,7 @@ enum class PierShape { cylinder, rectangle, round_ended };
 enum class Preset { quick, standard, fine, paper };
 enum class Kernel { cubic_spline, wendland_c2 };
 // The Smagorinsky sub-particle-scale closure (docs/scenes.md): `automatic` takes it when the
-// estimated Reynolds number at the pier exceeds the lower critical 2320 (MODEL.md §7).
+// estimated Reynolds number at the pier exceeds the lower critical 2320 (docs/theory.md eq. 24).
 enum class TurbulenceClosure { automatic, on, off };
 
 // Site-file spellings, indexed by the enum values.
@@ -44,10 +44,10 @@ std::string_view to_string(TurbulenceClosure closure);
 // Shepard interval is not a site key. The regularisation cap follows from dx by the rule of
 // docs/scenes.md, and the boundary layers are the scene's (2 for walls, 3 for piers).
 struct PresetSettings {
-  double dx_m;           // particle spacing, m; `paper` is the study's spacing (MODEL.md §6)
+  double dx_m;           // particle spacing, m; `paper` is the study's spacing (docs/scenes.md)
   Kernel kernel;         // SPH kernel
   double h_over_dx;      // smoothing length over spacing
-  int shepard_interval;  // steps between Shepard density re-initialisations (MODEL.md eq. 18)
+  int shepard_interval;  // steps between Shepard density re-initialisations (docs/theory.md eq. 18)
 };
 inline constexpr std::array<PresetSettings, 4> kPresets = {{
     {0.04, Kernel::cubic_spline, 1.3, 30},
