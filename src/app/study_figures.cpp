@@ -6,7 +6,7 @@ namespace pierflow::app {
 
 namespace {
 
-// The figures of the assessment stage (ASSESSMENT.md; include/pierflow/assess/assessment.hpp)
+// The figures of the assessment stage (docs/assessment.md; include/pierflow/assess/assessment.hpp)
 // for the governing pier (the one with the largest filtered peak load).
 class AssessmentFigures final : public FigureSource {
  public:

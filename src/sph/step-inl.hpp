@@ -959,7 +959,7 @@ struct StepKernel {
         if (!ok) bad = std::min<std::size_t>(bad, i);
       };
       detail::for_each_owned(im.list, im.forces_balance, kick_drift, written);
-      // boundary particles: only the density evolves (dynamic boundary, MODEL.md §3), and only
+      // boundary particles: only the density evolves (dynamic boundary, docs/theory.md §3), and only
       // that of live walls can; a wall's pressure follows its density
       for_each_live_wall(im, wall_begin, n, [&](std::size_t i) {
         P.rho_half[i] += kick * P.drho[i];

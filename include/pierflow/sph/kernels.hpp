@@ -1,5 +1,5 @@
 #pragma once
-// SPH smoothing kernels in 3-D (MODEL.md §2). Each kernel is a stateless policy type with the
+// SPH smoothing kernels in 3-D (docs/theory.md §2). Each kernel is a stateless policy type with the
 // dimensionless shape f(q), q = r / h, so that W(r, h) = sigma / h^3 * f(q) with compact support
 // r < 2h. The neighbour loops take the kernel as a template parameter: no per-pair dispatch.
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Constitutive and interaction laws (MODEL.md §1, §3): small stateless inline functions, apart
+// Constitutive and interaction laws (docs/theory.md §1, §3): small stateless inline functions, apart
 // from the neighbour loops that call them.
 #include <algorithm>
 #include <cmath>

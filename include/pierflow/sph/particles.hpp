@@ -1,5 +1,5 @@
 #pragma once
-// Particle store: structure-of-arrays, one plain array per field (DESIGN.md). The solver
+// Particle store: structure-of-arrays, one plain array per field (docs/theory.md §5). The solver
 // re-orders every array by cell each step; `id` keeps each particle's original index.
 #include <cstddef>
 #include <cstdint>
@@ -38,7 +38,7 @@ using Field = std::vector<T, StaggeredAllocator<T>>;
 
 enum class Kind : std::uint8_t {
   fluid = 0,
-  boundary = 1,  // dynamic boundary particle: fixed position and velocity (MODEL.md §3)
+  boundary = 1,  // dynamic boundary particle: fixed position and velocity (docs/theory.md §3)
   excluded = 2,  // fluid that left the domain: it takes no further part in the run
 };
 

@@ -16,13 +16,13 @@ enum class ViscousScheme : std::uint8_t {
 };
 
 struct SolverSettings {
-  // discretisation (MODEL.md §2)
+  // discretisation (docs/theory.md §2)
   double dx_m = 0.02;  // particle spacing
   double h_over_dx = 1.3;
   KernelKind kernel = KernelKind::cubic_spline;
   Domain domain;
 
-  // material (MODEL.md §1)
+  // material (docs/theory.md §1)
   double rho0_kg_m3 = 1000.0;
   double c0_m_s = 20.0;              // numerical speed of sound, about 10x the largest flow speed
   double eta_b_Pa_s = 1e-3;          // Bingham / Newtonian viscosity; 0 = inviscid

@@ -1,5 +1,5 @@
 #pragma once
-// Weakly-compressible SPH solver: one leap-frog step (MODEL.md §4) is
+// Weakly-compressible SPH solver: one leap-frog step (docs/theory.md §4) is
 //   [bin + sort + neighbour lists] -> [Shepard, eq. 18] -> EOS (5)
 //   -> [rates + effective viscosity, eqs. 1-6] -> continuity (15) + momentum (17)
 //   -> time step -> kick/drift -> health check,
