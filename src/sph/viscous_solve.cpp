@@ -18,10 +18,11 @@ constexpr std::size_t kBlock = 1024;
 
 using Vec3 = std::array<double, 3>;
 
-// q = (I + s C) x for the fluid [0, nf), 3 interleaved components. Called by every thread of a
-// parallel region; ends with a barrier.
+// q = (I + s C) x for the fluid [0, nf), 3 interleaved components; with `z`, x is first made
+// the next search direction, x = z + beta x, in the same pass (particle by particle, before its
+// row is used). Called by every thread of a parallel region; ends with a barrier.
 void multiply(const NeighbourList& list, TaskBalance& balance, const ViscousMatrix& C, double s,
-              const double* x, double* q) {
+              double* x, double* q, const double* z = nullptr, const Vec3& beta = {}) {
 #pragma omp single
   balance.plan(list, static_cast<unsigned>(omp_get_num_threads()));
   const double* d = C.diag.data();
@@ -29,9 +30,12 @@ void multiply(const NeighbourList& list, TaskBalance& balance, const ViscousMatr
       list, balance,
       [&](std::uint32_t i) {
         const double a = 1.0 + s * d[i];
-        for (int c = 0; c < 3; ++c) q[3 * i + c] = a * x[3 * i + c];
+        for (int c = 0; c < 3; ++c) {
+          if (z) x[3 * i + c] = z[3 * i + c] + beta[c] * x[3 * i + c];
+          q[3 * i + c] = a * x[3 * i + c];
+        }
       },
-      std::array<double*, 1>{q});
+      std::array<double*, 2>{q, x});
 #pragma omp barrier
   const std::uint32_t* col = C.col.data();
   const double* coef = C.coef.data();
@@ -50,29 +54,40 @@ void multiply(const NeighbourList& list, TaskBalance& balance, const ViscousMatr
   });
 }
 
-// Sums f(i, out) over the fluid [0, nf) block by block, 3 components (out is zeroed per block);
-// `combine` folds the blocks' values in block order. Called by every thread of a parallel
-// region; ends with a barrier, the result in `total` for all threads.
-template <class F, class Combine>
-void reduce(std::size_t nf, std::vector<double>& partial, F&& f, Combine&& combine, Vec3& total) {
+// Per component, a sum (of r.z, p.q) and the largest residual |r|.
+struct Reduced {
+  Vec3 sum{}, largest{};
+};
+
+// Folds f(i, out) over the fluid [0, nf) block by block (out starts at zero for each block), and
+// the blocks' values in block order: sums added, largest values by max. Called by every thread
+// of a parallel region; ends with a barrier, the result in `total` for all threads.
+template <class F>
+void reduce(std::size_t nf, std::vector<double>& partial, F&& f, Reduced& total) {
   const std::size_t blocks = (nf + kBlock - 1) / kBlock;
 #pragma omp for schedule(static)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
-    Vec3 acc{0.0, 0.0, 0.0};
+    Reduced acc;
     const std::size_t end = std::min(nf, (blk + 1) * kBlock);
     for (std::size_t i = blk * kBlock; i < end; ++i) f(i, acc);
-    for (int c = 0; c < 3; ++c) partial[3 * blk + c] = acc[c];
+    for (int c = 0; c < 3; ++c) {
+      partial[6 * blk + c] = acc.sum[c];
+      partial[6 * blk + 3 + c] = acc.largest[c];
+    }
   }
 #pragma omp single
   {
-    total = {0.0, 0.0, 0.0};
-    for (std::size_t blk = 0; blk < blocks; ++blk)
-      for (int c = 0; c < 3; ++c) total[c] = combine(total[c], partial[3 * blk + c]);
+    total = Reduced{};
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      for (int c = 0; c < 3; ++c) {
+        total.sum[c] += partial[6 * blk + c];
+        total.largest[c] = std::max(total.largest[c], partial[6 * blk + 3 + c]);
+      }
+    }
   }
 }
 
-double plus(double a, double b) { return a + b; }
-double larger(double a, double b) { return std::max(a, b); }
+double largest_of(const Vec3& v) { return std::max({v[0], v[1], v[2]}); }
 
 }  // namespace
 
@@ -87,7 +102,7 @@ ViscousSolveResult solve_viscous(const NeighbourList& list, TaskBalance& balance
     return result;
   }
   for (Field<double>* f : {&work.w, &work.b, &work.r, &work.z, &work.p, &work.q}) f->resize(3 * nf);
-  work.partial.resize(3 * ((nf + kBlock - 1) / kBlock));
+  work.partial.resize(6 * ((nf + kBlock - 1) / kBlock));
   double* w = work.w.data();
   double* b = work.b.data();
   double* r = work.r.data();
@@ -96,10 +111,14 @@ ViscousSolveResult solve_viscous(const NeighbourList& list, TaskBalance& balance
   double* q = work.q.data();
   const double* d = C.diag.data();
   const double tolerance_m_s = tolerance_m_s2 * s;  // on the residual, a velocity
-  Vec3 rz{}, pq{}, rz_new{}, rmax{};
+  // rz: r.z and the largest |r| after the last update; pq: p.q of the last product
+  Reduced rz, pq;
   bool done = false;
+  // Each iteration is three passes: the new direction p = z + beta p fused with the product
+  // q = A p, the sum p.q, and the update of w, r and z fused with r.z and the largest residual.
 #pragma omp parallel
   {
+    Vec3 beta{};  // each thread's copy, from the shared sums
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < nf; ++i) {
       w[3 * i] = vx[i], w[3 * i + 1] = vy[i], w[3 * i + 2] = vz[i];
@@ -109,71 +128,61 @@ ViscousSolveResult solve_viscous(const NeighbourList& list, TaskBalance& balance
     // r = b - A w, z = r / M, p = z
     reduce(
         nf, work.partial,
-        [&](std::size_t i, Vec3& acc) {
+        [&](std::size_t i, Reduced& acc) {
           const double inv_m = 1.0 / (1.0 + s * d[i]);
           for (int c = 0; c < 3; ++c) {
             const std::size_t k = 3 * i + c;
             r[k] = b[k] - q[k];
             z[k] = r[k] * inv_m;
             p[k] = z[k];
-            acc[c] += r[k] * z[k];
+            acc.sum[c] += r[k] * z[k];
+            acc.largest[c] = std::max(acc.largest[c], std::abs(r[k]));
           }
         },
-        plus, rz);
-    // the largest residual of each component, into rmax
-    auto largest_residual = [&] {
-      reduce(
-          nf, work.partial,
-          [&](std::size_t i, Vec3& acc) {
-            for (int c = 0; c < 3; ++c) acc[c] = std::max(acc[c], std::abs(r[3 * i + c]));
-          },
-          larger, rmax);
-    };
-    largest_residual();
+        rz);
 #pragma omp single
-    done = std::max({rmax[0], rmax[1], rmax[2]}) <= tolerance_m_s;
+    done = largest_of(rz.largest) <= tolerance_m_s;
     while (!done) {
-      multiply(list, balance, C, s, p, q);
+      if (result.iterations == 0) {
+        multiply(list, balance, C, s, p, q);
+      } else {
+        multiply(list, balance, C, s, p, q, z, beta);
+      }
       reduce(
           nf, work.partial,
-          [&](std::size_t i, Vec3& acc) {
-            for (int c = 0; c < 3; ++c) acc[c] += p[3 * i + c] * q[3 * i + c];
+          [&](std::size_t i, Reduced& acc) {
+            for (int c = 0; c < 3; ++c) acc.sum[c] += p[3 * i + c] * q[3 * i + c];
           },
-          plus, pq);
+          pq);
       Vec3 alpha;
-      for (int c = 0; c < 3; ++c) alpha[c] = pq[c] > 0.0 ? rz[c] / pq[c] : 0.0;
+      for (int c = 0; c < 3; ++c) alpha[c] = pq.sum[c] > 0.0 ? rz.sum[c] / pq.sum[c] : 0.0;
+      const Vec3 rz_old = rz.sum;  // read by every thread before the update's single writes rz
       reduce(
           nf, work.partial,
-          [&](std::size_t i, Vec3& acc) {
+          [&](std::size_t i, Reduced& acc) {
             const double inv_m = 1.0 / (1.0 + s * d[i]);
             for (int c = 0; c < 3; ++c) {
               const std::size_t k = 3 * i + c;
               w[k] += alpha[c] * p[k];
               r[k] -= alpha[c] * q[k];
               z[k] = r[k] * inv_m;
-              acc[c] += r[k] * z[k];
+              acc.sum[c] += r[k] * z[k];
+              acc.largest[c] = std::max(acc.largest[c], std::abs(r[k]));
             }
           },
-          plus, rz_new);
-      largest_residual();
-      Vec3 beta;
-      for (int c = 0; c < 3; ++c) beta[c] = rz[c] > 0.0 ? rz_new[c] / rz[c] : 0.0;
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < nf; ++i)
-        for (int c = 0; c < 3; ++c) p[3 * i + c] = z[3 * i + c] + beta[c] * p[3 * i + c];
+          rz);
+      for (int c = 0; c < 3; ++c) beta[c] = rz_old[c] > 0.0 ? rz.sum[c] / rz_old[c] : 0.0;
 #pragma omp single
       {
-        rz = rz_new;
         ++result.iterations;
-        done = std::max({rmax[0], rmax[1], rmax[2]}) <= tolerance_m_s ||
-               result.iterations >= max_iterations;
+        done = largest_of(rz.largest) <= tolerance_m_s || result.iterations >= max_iterations;
       }
     }
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < nf; ++i) vx[i] = w[3 * i], vy[i] = w[3 * i + 1], vz[i] = w[3 * i + 2];
   }
-  result.residual_m_s2 = std::max({rmax[0], rmax[1], rmax[2]}) / s;
-  result.converged = std::max({rmax[0], rmax[1], rmax[2]}) <= tolerance_m_s;
+  result.residual_m_s2 = largest_of(rz.largest) / s;
+  result.converged = largest_of(rz.largest) <= tolerance_m_s;
   return result;
 }
 
