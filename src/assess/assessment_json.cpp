@@ -39,11 +39,12 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
         {"mean_N", L.window_mean_N},
         {"min_N", L.window_min_N},
         {"max_N", L.window_max_N},
+        {"median_abs_N", L.window_median_abs_N},
         {"mean_velocity_m_s", L.window_velocity_m_s}}},
       {"settle_criteria",
        fmt::format("final window clamp({:g} x record, {:g} s, {:g} s); filtered force within "
                    "+-{:g} % of its window mean and mean impact velocity <= {:g} % of the "
-                   "approach velocity; a window mean and range below {:g} % of the peak is a "
+                   "approach velocity; a window mean and median |force| below {:g} % of the peak is a "
                    "settled zero load; a margin within a factor {:g} of 1 is marginal",
                    s.settle.window_fraction, s.settle.min_window_s, s.settle.max_window_s,
                    100.0 * s.settle.band_fraction, 100.0 * s.settle.rest_velocity_fraction,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -84,9 +85,14 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
         fmt::format("the record ({:.3g} s) is shorter than twice the static window ({:.3g} s)",
                     record, window));
   }
+  // The load the pier carries most of the window: the median of |filtered force|.
+  std::vector<double> magnitude(n - w0);
+  for (std::size_t i = w0; i < n; ++i) magnitude[i - w0] = std::abs(L.filtered_N[i]);
+  std::nth_element(magnitude.begin(), magnitude.begin() + magnitude.size() / 2, magnitude.end());
+  L.window_median_abs_N = magnitude[magnitude.size() / 2];
   const double zero_bound = c.zero_fraction_of_peak * std::max(L.peak_N, 0.0);
   const bool zero_load =
-      std::abs(L.window_mean_N) <= zero_bound && L.window_max_N - L.window_min_N <= zero_bound;
+      std::abs(L.window_mean_N) <= zero_bound && L.window_median_abs_N <= zero_bound;
   const double band = c.band_fraction * std::abs(L.window_mean_N);
   if (!zero_load &&
       (L.window_max_N > L.window_mean_N + band || L.window_min_N < L.window_mean_N - band)) {
@@ -96,7 +102,7 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
         window, L.window_min_N, L.window_max_N, L.window_mean_N, 100.0 * c.band_fraction));
   }
   const double rest_velocity = c.rest_velocity_fraction * L.approach_velocity_m_s;
-  if (vcount && L.window_velocity_m_s > rest_velocity) {
+  if (!zero_load && vcount && L.window_velocity_m_s > rest_velocity) {
     L.not_settled_reasons.push_back(fmt::format(
         "the debris around the pier still moves: mean impact velocity {:.3g} m/s over the final "
         "{:.3g} s, above {:g} % of the approach velocity ({:.3g} m/s)",
@@ -109,10 +115,11 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
     };
     const double departure =
         std::max(L.window_max_N - L.window_mean_N, L.window_mean_N - L.window_min_N);
-    const double zero_margin = ratio(zero_bound, std::max(std::abs(L.window_mean_N),
-                                                          L.window_max_N - L.window_min_N));
-    double margin = std::max(ratio(band, departure), zero_margin);
-    if (vcount) margin = std::min(margin, ratio(rest_velocity, L.window_velocity_m_s));
+    const double zero_margin =
+        ratio(zero_bound, std::max(std::abs(L.window_mean_N), L.window_median_abs_N));
+    double resting_margin = ratio(band, departure);
+    if (vcount) resting_margin = std::min(resting_margin, ratio(rest_velocity, L.window_velocity_m_s));
+    const double margin = std::max(resting_margin, zero_margin);
     L.settle_margin = std::min(margin, kSettleMarginCap);
     L.settle_marginal = margin < c.marginal_factor && margin * c.marginal_factor > 1.0;
   }
@@ -132,6 +139,11 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
         "the static load is below {:g} % of the peak: practically no debris rests against the "
         "pier, so an amplification factor means nothing",
         100.0 * c.zero_fraction_of_peak);
+    if (L.window_max_N > zero_bound) {
+      L.amplification_note += fmt::format(
+          "; debris still passing strikes it in the final {:.3g} s (up to {:.4g} N filtered)",
+          window, L.window_max_N);
+    }
   } else {
     L.amplification = L.peak_N / *L.static_N;
   }

@@ -195,3 +195,31 @@ TEST(Loads, SettleMarginMeasuresHowFirmlyTheTestPasses) {
   EXPECT_NEAR(*moving.settle_margin, 0.2, 0.01);
   EXPECT_FALSE(run(impact(0.15, 0.05, 0.1, 100.0, 20.0, 0.0)).settle_margin);
 }
+
+// Practically nothing rests against the pier, but debris still passing strikes it for 0.3 s of
+// the final second and moves near it: the static load is a settled zero (mean and median below
+// 2 % of the peak), the note names the strike; a tail resting at 20 N with the same strike is not
+// settled.
+TEST(Loads, PassingDebrisOverAnEmptyPierIsASettledZero) {
+  auto struck = [](double rest) {
+    Series s = impact(10.0, 1.0, 1.2, 100.0, rest, 0.0);
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+      if (s.t[i] > 9.3 && s.t[i] < 9.6) {
+        s.f[i] += 8.0 * std::sin(std::numbers::pi * (s.t[i] - 9.3) / 0.3);
+        s.v[i] = 0.3;  // 15 % of the approach speed
+      }
+    }
+    return run(s);
+  };
+  const LoadFigures empty = struck(0.2);
+  ASSERT_TRUE(empty.settled) << (empty.not_settled_reasons.empty() ? ""
+                                                                   : empty.not_settled_reasons[0]);
+  EXPECT_TRUE(empty.static_is_zero);
+  EXPECT_GT(empty.window_max_N, 5.0);
+  EXPECT_LT(empty.window_median_abs_N, 0.5);
+  EXPECT_NE(empty.amplification_note.find("still passing"), std::string::npos)
+      << empty.amplification_note;
+  ASSERT_TRUE(empty.settle_margin);
+  EXPECT_GT(*empty.settle_margin, 1.0);
+  EXPECT_FALSE(struck(20.0).settled);
+}

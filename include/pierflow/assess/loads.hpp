@@ -18,13 +18,14 @@ namespace pierflow::assess {
 //  * the filtered force stays within +-band_fraction of its window mean, and
 //  * the mean impact velocity around the pier is at most rest_velocity_fraction of the
 //    approach velocity (or no fluid is left near the pier at all).
-// A window mean and range both below zero_fraction_of_peak x peak count as settled whatever
-// their relative spread (practically no debris rests against the pier); the static load is then
-// that small mean and no amplification is given.
-// The settle margin is the factor by which the record passes the test's tightest criterion (the
-// allowed band over the force's largest departure from its mean, or over the zero-load bound's
-// figure when that route passes; the rest velocity over the window's): above 1 it settled, below
-// 1 it did not. A verdict within a factor marginal_factor of the threshold either way is
+// A window whose mean and median |force| are both below zero_fraction_of_peak x peak counts as
+// settled whatever the spread and the velocity (practically no debris rests against the pier;
+// debris still passing may strike it, which the peak covers): the static load is then that small
+// mean and no amplification is given.
+// The settle margin is the factor by which the record passes the test: the larger of the resting
+// route's (the smaller of the allowed band over the force's largest departure from its mean and
+// the rest velocity over the window's) and the zero route's (the bound over the larger of |mean|
+// and median |force|). Above 1 it settled, below 1 it did not. A verdict within a factor marginal_factor of the threshold either way is
 // marginal: a run perturbed by rounding may give the other one.
 struct SettleCriteria {
   double window_fraction = 0.2;
@@ -54,6 +55,7 @@ struct LoadFigures {
   // Static load.
   double window_start_s = 0.0, window_end_s = 0.0;
   double window_mean_N = 0.0, window_min_N = 0.0, window_max_N = 0.0;
+  double window_median_abs_N = 0.0;  // median of |filtered force| over the window
   double window_velocity_m_s = 0.0;  // mean impact velocity in the window; nan = no fluid
   bool settled = false;
   std::optional<double> static_N;        // only when settled
