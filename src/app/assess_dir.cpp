@@ -15,10 +15,10 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
   const bool face = p.load_component == "impact face";
   const auto static_line = [](const assess::LoadFigures& F) {
     if (F.static_N) {
-      return fmt::format("{} (settled from t = {:.3g} s; amplification {}; {})",
-                         pages::format_force(F.static_N),
+      return fmt::format("{} (settled from t = {:.3g} s; {}; {})", pages::format_force(F.static_N),
                          F.settled_from_s.value_or(F.window_start_s),
-                         F.amplification ? fmt::format("{:.3g}", *F.amplification) : "-",
+                         F.amplification ? fmt::format("amplification {:.3g}", *F.amplification)
+                                         : F.amplification_note,
                          pages::settle_margin_text(F));
     }
     return "none, not settled: " +
