@@ -27,6 +27,12 @@ namespace pierflow::app {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 namespace {
 
 constexpr int kStoreFormat = 1;
@@ -59,12 +65,6 @@ std::string program_digest() {
     }
   }
   return fmt::format("{:016x}", h);
-}
-
-double process_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string utc_now() {

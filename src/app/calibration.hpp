@@ -52,6 +52,10 @@ struct Calibration {
   double cpu_share() const;
 };
 
+// Processor time of this process so far, all threads, s: what a run costs, less disturbed by
+// other work on the machine than its wall time.
+double process_cpu_s();
+
 // Below this share of the processors a calibration is reported as taken on a busy machine.
 inline constexpr double kBusyCpuShare = 0.85;
 

@@ -90,9 +90,12 @@ Subcommand register_study_command(CLI::App& cli) {
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
   study->add_option("--kernel", o->kernels, "kernels to compare: cubic, wendland")->delimiter(',');
-  study->add_option("--h-over-dx", o->request.h_over_dx, "smoothing length over spacing, in [1, 3]")
+  study
+      ->add_option("--h-over-dx", o->request.h_over_dx,
+                   fmt::format("smoothing length over spacing, in [{:g}, {:g}]", sph::kMinHOverDx,
+                               sph::kMaxHOverDx))
       ->delimiter(',')
-      ->check(CLI::Range(1.0, 3.0));
+      ->check(CLI::Range(sph::kMinHOverDx, sph::kMaxHOverDx));
   study
       ->add_option("--regularisation", o->request.eta_max_Pa_s,
                    "regularisation caps eta_max, Pa s (default: docs/scenes.md)")
@@ -102,7 +105,7 @@ Subcommand register_study_command(CLI::App& cli) {
       ->add_option("--solver-tolerance", o->request.implicit_tolerance,
                    "implicit viscous solve tolerances, in g (default 1e-3)")
       ->delimiter(',')
-      ->check(CLI::Range(1e-12, 1.0));
+      ->check(CLI::Range(sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g));
   study->add_option("--closure", o->closures, "turbulence closures to compare: on, off, auto")
       ->delimiter(',');
   CLI::Option* duration =

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   CLI::Option* tolerance_option =
       run->add_option("--solver-tolerance", tolerance,
                       "implicit viscous solve: momentum residual, in g (default 1e-3)")
-          ->check(CLI::Range(1e-12, 1.0));
+          ->check(CLI::Range(sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g));
   run->add_option("--threads", request.threads, "OpenMP threads (default: OpenMP's choice)")
       ->check(CLI::PositiveNumber);
   CLI::Option* out_option =

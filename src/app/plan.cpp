@@ -43,12 +43,12 @@ RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double du
   plan.dx_m = scene.settings.dx_m;
   plan.fluid = scene.particles.count(sph::Kind::fluid);
   plan.boundary = scene.particles.count(sph::Kind::boundary);
-  // Both kernels have a support of 2 h; the grids' cells and the neighbour lists reach the
-  // support plus the Verlet skin. The half lists hold about half the lattice points of that
-  // sphere per fluid particle (each fluid pair once, every boundary neighbour), 4 bytes each;
-  // the pair passes add 6 doubles per fluid particle (the strain rate of the rates pass;
-  // docs/performance.md).
-  const double reach = 2.0 * solver.smoothing_length() * (1.0 + scene.settings.neighbour_skin);
+  // The grids' cells and the neighbour lists reach the kernel's support plus the Verlet skin.
+  // The half lists hold about half the lattice points of that sphere per fluid particle (each
+  // fluid pair once, every boundary neighbour), 4 bytes each; the pair passes add 6 doubles per
+  // fluid particle (the strain rate of the rates pass; docs/performance.md).
+  const double reach = sph::support_over_h(scene.settings.kernel) * solver.smoothing_length() *
+                       (1.0 + scene.settings.neighbour_skin);
   const sph::CellGrid grid(scene.settings.domain, reach);
   const double entries = 0.5 * 4.0 / 3.0 * std::numbers::pi * std::pow(reach / plan.dx_m, 3);
   const double per_fluid = sizeof(std::uint32_t) * entries + 6 * sizeof(double);

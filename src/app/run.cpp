@@ -86,8 +86,10 @@ void apply_overrides(const RunRequest& request, site::Simulation& simulation) {
     simulation.dx_m = *request.dx_m;
     simulation.dx_from_preset = false;
   }
-  if (request.h_over_dx && !(*request.h_over_dx >= 1.0 && *request.h_over_dx <= 3.0)) {
-    throw InputError(fmt::format("h/dx: must lie in [1, 3], got {:g}", *request.h_over_dx));
+  if (request.h_over_dx &&
+      !(*request.h_over_dx >= sph::kMinHOverDx && *request.h_over_dx <= sph::kMaxHOverDx)) {
+    throw InputError(fmt::format("h/dx: must lie in [{:g}, {:g}], got {:g}", sph::kMinHOverDx,
+                                 sph::kMaxHOverDx, *request.h_over_dx));
   }
   if (request.eta_max_Pa_s &&
       !(std::isfinite(*request.eta_max_Pa_s) && *request.eta_max_Pa_s > 0.0)) {
@@ -95,9 +97,10 @@ void apply_overrides(const RunRequest& request, site::Simulation& simulation) {
         fmt::format("regularisation cap: must be positive, got {:g} Pa s", *request.eta_max_Pa_s));
   }
   if (request.implicit_tolerance &&
-      !(std::isfinite(*request.implicit_tolerance) && *request.implicit_tolerance > 0.0 &&
-        *request.implicit_tolerance <= 1.0)) {
-    throw InputError(fmt::format("solver tolerance: must lie in (0, 1] (of g), got {:g}",
+      !(*request.implicit_tolerance >= sph::kMinImplicitTolerance_g &&
+        *request.implicit_tolerance <= sph::kMaxImplicitTolerance_g)) {
+    throw InputError(fmt::format("solver tolerance: must lie in [{:g}, {:g}] (of g), got {:g}",
+                                 sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g,
                                  *request.implicit_tolerance));
   }
   if (const std::optional<double>& alpha = request.artificial_viscosity_alpha;

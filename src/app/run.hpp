@@ -45,7 +45,7 @@ struct RunRequest {
   std::optional<double> dx_m;                      // overrides the preset and the site's dx_m, m
   std::optional<double> duration_s;                // overrides the site's duration, s
   std::optional<site::Kernel> kernel;              // overrides the site's kernel
-  std::optional<double> h_over_dx;                 // overrides the site's h/dx, in [1, 3]
+  std::optional<double> h_over_dx;                 // overrides the site's h/dx; see kMaxHOverDx
   std::optional<double> eta_max_Pa_s;              // regularisation cap; default docs/scenes.md
   std::optional<sph::ViscousScheme> viscous_scheme;  // default: the scene's (docs/scenes.md)
   std::optional<double> implicit_tolerance;  // of the implicit viscous solve, in g; default 1e-3

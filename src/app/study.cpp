@@ -1,7 +1,5 @@
 #include "study.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "calibration.hpp"
 #include "progress.hpp"
 
 namespace pierflow::app {
@@ -32,12 +31,6 @@ template <class T>
 std::vector<std::optional<T>> or_unset(const std::vector<T>& values) {
   if (values.empty()) return {std::nullopt};
   return {values.begin(), values.end()};
-}
-
-double process_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 bool is_study_dir(const fs::path& dir) {

@@ -8,6 +8,7 @@
 
 #include "pierflow/assess/assessment.hpp"
 #include "pierflow/assess/empirical.hpp"
+#include "pierflow/material/material.hpp"
 #include "pierflow/report/vtu_read.hpp"
 
 namespace pierflow::assess {
@@ -15,8 +16,8 @@ namespace {
 
 using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kLowerCriticalRe = 2320.0;   // docs/theory.md eq. 24
-constexpr double kUpperCriticalRe = 13800.0;  // docs/theory.md eq. 24
+using material::kLowerCriticalReynolds;
+using material::kUpperCriticalReynolds;
 
 std::span<const double> column(const RunRecord& r, const std::string& name) {
   const auto it = std::find(r.columns.begin(), r.columns.end(), name);
@@ -298,9 +299,9 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   }
   r.reynolds = empirical::reynolds(f.v_m_s, f.rho_kg_m3, f.h_m, eta);
   r.froude = empirical::froude(f.v_m_s, f.h_m);
-  r.verdict = r.reynolds < kLowerCriticalRe   ? "laminar"
-              : r.reynolds > kUpperCriticalRe ? "turbulent"
-                                              : "transitional";
+  r.verdict = r.reynolds < kLowerCriticalReynolds   ? "laminar"
+              : r.reynolds > kUpperCriticalReynolds ? "turbulent"
+                                                    : "transitional";
   if (r.verdict != "laminar" && closure) {
     r.note = fmt::format(
         "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The run carried the "
@@ -309,7 +310,7 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
         "smallest scales, not a calibrated turbulence model of debris flow, so the run-out and "
         "the vacuum-zone closure keep more uncertainty than the peak load (docs/theory.md §1; "
         "docs/accuracy.md compares flume case 1 with and without it).",
-        r.reynolds, kLowerCriticalRe, r.verdict);
+        r.reynolds, kLowerCriticalReynolds, r.verdict);
   } else if (r.verdict != "laminar") {
     r.note = fmt::format(
         "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The laminar Bingham model used "
@@ -317,7 +318,7 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
         "the impact the simulated flow likely spreads too far and too fast, and the wake refills "
         "too quickly. Treat the run-out, the vacuum-zone closure and the dynamic phase with "
         "caution; the peak load is less affected (docs/theory.md §1).",
-        r.reynolds, kLowerCriticalRe, r.verdict);
+        r.reynolds, kLowerCriticalReynolds, r.verdict);
   }
   return r;
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "pierflow/assess/assessment.hpp"
+#include "pierflow/material/material.hpp"
 #include "pierflow/report/json.hpp"
 
 namespace pierflow::assess {
@@ -250,7 +251,8 @@ json assessment_json(const Assessment& a) {
         {"eta_Pa_s", p.regime.eta_Pa_s},
         {"Re_formula", "Re = v rho h / eta_b (docs/theory.md eq. 24, length = flow depth h)"},
         {"verdict", p.regime.verdict},
-        {"limits", "laminar below 2320, turbulent above 13800 (docs/theory.md eq. 24)"},
+        {"limits", fmt::format("laminar below {:g}, turbulent above {:g} (docs/theory.md eq. 24)",
+                               material::kLowerCriticalReynolds, material::kUpperCriticalReynolds)},
         {"note", p.regime.note}}},
       {"risk",
        {{"blockage", p.risk.blockage},

@@ -1,6 +1,7 @@
 // report.html and report.md of one run.
 #include <fmt/format.h>
 
+#include "pierflow/material/material.hpp"
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/svg.hpp"
@@ -256,8 +257,9 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
   h += "<h2>Flow regime</h2>\n";
   h += fmt::format(
       "<p>Re = v rho h / eta_b = {:.3g} (eta_b = {:g} Pa s, docs/theory.md eq. 24), Fr = v / "
-      "sqrt(g h) = {:.3g}: <b>{}</b> (laminar below 2320, turbulent above 13,800). {}</p>\n",
+      "sqrt(g h) = {:.3g}: <b>{}</b> (laminar below {:g}, turbulent above {:g}). {}</p>\n",
       p.regime.reynolds, p.regime.eta_Pa_s, p.regime.froude, escape_xml(p.regime.verdict),
+      material::kLowerCriticalReynolds, material::kUpperCriticalReynolds,
       escape_xml(p.regime.note));
 
   h += "<h2>Risk and recommendations</h2>\n<table>\n<tr><th>rule</th><th>topic</th><th>what</th>"

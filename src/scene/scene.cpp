@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "builders.hpp"
+#include "pierflow/sph/time_step.hpp"
 
 namespace pierflow::scene {
 namespace {
@@ -33,11 +34,6 @@ void check(const SceneOptions& o) {
 sph::KernelKind kernel_kind(site::Kernel k) {
   return k == site::Kernel::cubic_spline ? sph::KernelKind::cubic_spline
                                          : sph::KernelKind::wendland_c2;
-}
-
-double support_over_h(sph::KernelKind k) {
-  return k == sph::KernelKind::cubic_spline ? sph::CubicSpline::support_over_h
-                                            : sph::WendlandC2::support_over_h;
 }
 
 std::string group_list(const std::vector<std::uint16_t>& groups) {
@@ -205,9 +201,7 @@ std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
 }  // namespace
 
 double matched_viscosity_Pa_s(const sph::SolverSettings& s) {
-  // cfl_viscous rho0 h^2 / eta = cfl_acoustic h / c0, solved for eta.
-  const double h = s.h_over_dx * s.dx_m;
-  return s.cfl_viscous / s.cfl_acoustic * s.rho0_kg_m3 * h * s.c0_m_s;
+  return sph::TimeStepLimits(s).viscosity_at_acoustic_limit_Pa_s();
 }
 
 double default_eta_max_Pa_s(const sph::SolverSettings& s, double reference_depth_m) {
@@ -296,7 +290,7 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
     p.add_boundary(b.x[0], b.x[1], b.x[2], b.group, s.rho0_kg_m3, b.normal[0], b.normal[1],
                    b.normal[2], b.depth_m);
   }
-  const double support = support_over_h(s.kernel) * s.h_over_dx * dx;
+  const double support = sph::support_over_h(s.kernel) * s.h_over_dx * dx;
   detail::extrapolate_boundary_density(p, s.rho0_kg_m3, s.c0_m_s, g, support);
 
   // Domain: the particles' bounding box and three support radii around it.

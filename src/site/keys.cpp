@@ -6,6 +6,7 @@
 
 #include "pierflow/material/material.hpp"
 #include "pierflow/site/site.hpp"
+#include "pierflow/sph/settings.hpp"
 
 namespace pierflow::site {
 namespace {
@@ -199,7 +200,8 @@ std::vector<KeySpec> build_table() {
               {},
               "(0, duration_s]"}),
       choice("simulation.kernel", kKernelNames, std::string(to_string(sim.kernel))),
-      number({"simulation.h_over_dx", "", sim.h_over_dx, closed(1.0, 3.0)}),
+      number(
+          {"simulation.h_over_dx", "", sim.h_over_dx, closed(sph::kMinHOverDx, sph::kMaxHOverDx)}),
       choice("simulation.turbulence_closure", kTurbulenceClosureNames,
              std::string(to_string(sim.turbulence_closure))),
       number({"simulation.artificial_viscosity_alpha",

@@ -7,14 +7,23 @@
 
 #include <fmt/format.h>
 
+#include "pierflow/sph/kernels.hpp"
+
 namespace pierflow::site {
+namespace {
+
+// The guard holds whichever kernel the site picks: both reach as far.
+constexpr double kSupportOverH = sph::support_over_h(sph::KernelKind::cubic_spline);
+static_assert(kSupportOverH == sph::support_over_h(sph::KernelKind::wendland_c2));
+
+}  // namespace
 
 double min_spacings_across_pier(double h_over_dx) {
-  return std::max(3.0, 2.0 * h_over_dx);
+  return std::max(3.0, kSupportOverH * h_over_dx);
 }
 
 double min_layers_through_depth(double h_over_dx) {
-  return 2.0 * h_over_dx + 1.0;
+  return kSupportOverH * h_over_dx + 1.0;
 }
 
 std::vector<ResolutionLimit> resolution_limits(const Site& site) {

@@ -7,22 +7,22 @@
 #include <istream>
 #include <ostream>
 
+#include "pierflow/sph/time_step.hpp"
 #include "step_pick.hpp"
 
 namespace pierflow::sph {
 
 namespace {
 
-double support_over_h(KernelKind k) {
-  return k == KernelKind::cubic_spline ? CubicSpline::support_over_h : WendlandC2::support_over_h;
-}
-
 void check_settings(const SolverSettings& s, const ParticleSet& initial) {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(what);
   };
   require(s.dx_m > 0.0, "particle spacing dx must be positive");
-  require(s.h_over_dx >= 1.0 && s.h_over_dx <= 2.5, "h/dx must lie in [1, 2.5]");
+  if (!(s.h_over_dx >= kMinHOverDx && s.h_over_dx <= kMaxHOverDx)) {
+    throw std::invalid_argument(
+        fmt::format("h/dx must lie in [{:g}, {:g}]", kMinHOverDx, kMaxHOverDx));
+  }
   require(s.rho0_kg_m3 > 0.0, "reference density must be positive");
   require(s.c0_m_s > 0.0, "speed of sound must be positive");
   require(s.eta_b_Pa_s >= 0.0, "viscosity must not be negative");
@@ -137,11 +137,11 @@ void Solver::set_probe_groups(std::vector<std::uint16_t> groups) {
 
 double Solver::dt_estimate() const {
   if (settings_.fixed_dt_s > 0.0) return settings_.fixed_dt_s;
-  double dt = settings_.cfl_acoustic * h_ / settings_.c0_m_s;
+  const TimeStepLimits limits(settings_);
+  double dt = limits.acoustic_s(0.0);
   if (effects_.viscous_stress && !effects_.implicit_viscosity) {
     const double eta_max = effects_.yield_stress ? settings_.eta_max_Pa_s : settings_.eta_b_Pa_s;
-    if (eta_max > 0.0)
-      dt = std::min(dt, settings_.cfl_viscous * settings_.rho0_kg_m3 * h_ * h_ / eta_max);
+    if (eta_max > 0.0) dt = std::min(dt, limits.viscous_s(eta_max));
   }
   return dt;
 }

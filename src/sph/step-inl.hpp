@@ -32,6 +32,7 @@
 #include "pierflow/sph/laws.hpp"
 #include "pierflow/sph/neighbour_list.hpp"
 #include "pierflow/sph/solver.hpp"
+#include "pierflow/sph/time_step.hpp"
 #include "traversal.hpp"
 #include "viscous_solve.hpp"
 
@@ -316,15 +317,15 @@ struct StepKernel {
       dt = st.fixed_dt_s;
       s.dt_limit_ = DtLimit::fixed;
     } else {
-      const double h = s.h_;
-      dt = st.cfl_acoustic * h / (st.c0_m_s + std::sqrt(v2max));
+      const TimeStepLimits limits(st);
+      dt = limits.acoustic_s(std::sqrt(v2max));
       s.dt_limit_ = DtLimit::acoustic;
       if (a2max > 0.0) {
-        const double dt_f = st.cfl_force * std::sqrt(h / std::sqrt(a2max));
+        const double dt_f = limits.force_s(std::sqrt(a2max));
         if (dt_f < dt) dt = dt_f, s.dt_limit_ = DtLimit::force;
       }
       if (!Fx::implicit && eta_max > 0.0) {
-        const double dt_v = st.cfl_viscous * rho0 * h * h / eta_max;
+        const double dt_v = limits.viscous_s(eta_max);
         if (dt_v < dt) dt = dt_v, s.dt_limit_ = DtLimit::viscous;
       }
       // A step that collapses (two particles driven into each other, say) would let the run

@@ -92,6 +92,8 @@ const std::vector<Case> kCases = {
     {"light-unit-weight.yaml",
      {"light-unit-weight.yaml:5:22: debris.unit_weight_kN_m3: must be at least 9.81 kN/m^3, got "
       "5.0"}},
+    {"long-smoothing-length.yaml",
+     {"long-smoothing-length.yaml:7:14: simulation.h_over_dx: must be at most 2.5, got 2.8"}},
     {"missing-required.yaml",
      {"missing-required.yaml:2:1: site.name: required key is missing",
       "missing-required.yaml:4:1: debris.class: required key is missing",

@@ -15,6 +15,12 @@ namespace pierflow::material {
 // Gravitational acceleration used to turn unit weight into density, m/s^2 (docs/material.md).
 inline constexpr double kGravity_m_s2 = 9.81;
 
+// Critical Reynolds numbers of the flow (docs/theory.md eq. 24, after Liang et al. 2021):
+// laminar below the lower, where the laminar Bingham model holds, turbulent above the upper,
+// transitional between.
+inline constexpr double kLowerCriticalReynolds = 2320.0;
+inline constexpr double kUpperCriticalReynolds = 13800.0;
+
 // Debris classes of Chinese practice (docs/material.md), by behaviour of the flow.
 enum class DebrisClass { low_viscous, sub_viscous, viscous };
 

@@ -42,8 +42,8 @@ struct RegimeEstimate {
   double reynolds = 0.0;   // infinite for an inviscid material
 };
 
-// docs/theory.md eq. 24: below it the flow is laminar, and the laminar Bingham model holds.
-inline constexpr double kLowerCriticalReynolds = 2320.0;
+// Above it the scene's automatic choice takes the turbulence closure (docs/scenes.md).
+using material::kLowerCriticalReynolds;
 // Dalrymple & Rogers (2006): C_s = 0.12 with the particle spacing as filter width.
 inline constexpr double kSmagorinskyConstant = 0.12;
 

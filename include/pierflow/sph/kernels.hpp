@@ -55,6 +55,12 @@ struct WendlandC2 {
   }
 };
 
+// Support radius over h of the kernel `kind`, for code that chooses the kernel at run time.
+constexpr double support_over_h(KernelKind kind) {
+  return kind == KernelKind::cubic_spline ? CubicSpline::support_over_h
+                                          : WendlandC2::support_over_h;
+}
+
 // A kernel bound to a smoothing length h (m). Evaluations are inline and do not branch.
 template <class Shape>
 struct Kernel {

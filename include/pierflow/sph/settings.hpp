@@ -15,6 +15,20 @@ enum class ViscousScheme : std::uint8_t {
   backward_euler  // implicit, one linear solve per step; no viscous step limit
 };
 
+// The smoothing length over the particle spacing the solver accepts (h_over_dx below). The site
+// key `simulation.h_over_dx` and the command line check the same range, so that a value outside
+// it is refused where it is written, not when the run starts.
+inline constexpr double kMinHOverDx = 1.0;
+inline constexpr double kMaxHOverDx = 2.5;
+
+// The tolerance of the implicit viscous solve the command line accepts, in g
+// (implicit_tolerance below). The solve brings the residual of the velocities below the
+// tolerance times g times the step: at 1e-12 g and a step of 1e-4 s about 1e-15 m/s, a few
+// roundings of a velocity of 1 m/s, so a smaller tolerance could not be met. Above 1 g the
+// residual would be as large as the weight the solve balances.
+inline constexpr double kMinImplicitTolerance_g = 1e-12;
+inline constexpr double kMaxImplicitTolerance_g = 1.0;
+
 struct SolverSettings {
   // discretisation (docs/theory.md §2)
   double dx_m = 0.02;  // particle spacing
