@@ -40,7 +40,6 @@ option(PIERFLOW_SANITIZE "Instrument everything with AddressSanitizer and Undefi
 option(PIERFLOW_FUZZ "Build the libFuzzer targets (clang only; label `fuzz`)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 

@@ -115,7 +115,7 @@ std::vector<CrossCheck> cross_checks(const PierAssessment& p, const RunRecord& r
     against_peak(std::move(c));
   }
   {
-    const bool rect = p.pier.shape == "rectangle";
+    const bool rect = p.pier.shape == site::PierShape::rectangle;
     const bool square = rect && std::abs(p.pier.length_m - p.pier.width_m) < 1e-9;
     const double lambda = square ? 1.47 : rect ? 1.33 : 1.0;
     CrossCheck c;
@@ -284,12 +284,12 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   Regime r;
   r.eta_Pa_s = eta;
   if (!(f.v_m_s > 0.0)) {
-    r.verdict = "none";
+    r.verdict = FlowRegime::none;
     r.note = "no flow at the pier: no regime";
     return r;
   }
   if (!(f.h_m > 0.0)) {
-    r.verdict = "none";
+    r.verdict = FlowRegime::none;
     r.note =
         "no flow depth was measured upstream of the pier (no wet deposit-grid cell 0.5 D to 1.5 D "
         "upstream of the impact face at the output nearest the peak): Re and Fr are not known, "
@@ -299,10 +299,10 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   }
   r.reynolds = empirical::reynolds(f.v_m_s, f.rho_kg_m3, f.h_m, eta);
   r.froude = empirical::froude(f.v_m_s, f.h_m);
-  r.verdict = r.reynolds < kLowerCriticalReynolds   ? "laminar"
-              : r.reynolds > kUpperCriticalReynolds ? "turbulent"
-                                                    : "transitional";
-  if (r.verdict != "laminar" && closure) {
+  r.verdict = r.reynolds < kLowerCriticalReynolds   ? FlowRegime::laminar
+              : r.reynolds > kUpperCriticalReynolds ? FlowRegime::turbulent
+                                                    : FlowRegime::transitional;
+  if (r.verdict != FlowRegime::laminar && closure) {
     r.note = fmt::format(
         "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The run carried the "
         "Smagorinsky sub-particle-scale eddy viscosity (docs/scenes.md), which adds the "
@@ -310,25 +310,20 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
         "smallest scales, not a calibrated turbulence model of debris flow, so the run-out and "
         "the vacuum-zone closure keep more uncertainty than the peak load (docs/theory.md §1; "
         "docs/accuracy.md compares flume case 1 with and without it).",
-        r.reynolds, kLowerCriticalReynolds, r.verdict);
-  } else if (r.verdict != "laminar") {
+        r.reynolds, kLowerCriticalReynolds, to_string(r.verdict));
+  } else if (r.verdict != FlowRegime::laminar) {
     r.note = fmt::format(
         "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The laminar Bingham model used "
         "here has no turbulent (Reynolds) stresses and dissipates too little in this range: after "
         "the impact the simulated flow likely spreads too far and too fast, and the wake refills "
         "too quickly. Treat the run-out, the vacuum-zone closure and the dynamic phase with "
         "caution; the peak load is less affected (docs/theory.md §1).",
-        r.reynolds, kLowerCriticalReynolds, r.verdict);
+        r.reynolds, kLowerCriticalReynolds, to_string(r.verdict));
   }
   return r;
 }
 
-}  // namespace
-
-Assessment assess_run(RunRecord run, const Settings& s) {
-  Assessment a;
-  a.settings = s;
-  a.warnings = run.warnings;
+void check_assessable(const RunRecord& run, const Settings& s) {
   if (run.piers.empty()) {
     throw RunDirError(
         fmt::format("{}: the scene has no pier: nothing to assess", run.dir.string()));
@@ -340,169 +335,263 @@ Assessment assess_run(RunRecord run, const Settings& s) {
         run.series_file.string(), s.filter.cutoff_Hz, 2.0 * s.filter.cutoff_Hz, run.rate_Hz,
         0.5 * run.rate_Hz));
   }
-  a.wet_threshold_m =
-      s.wet_particles_per_cell * run.dx_m * run.dx_m * run.dx_m / (run.cell_m * run.cell_m);
-  const double threshold = a.wet_threshold_m * (1.0 - 1e-9);
-  if (run.extrapolated) {
-    a.warnings.push_back("the rheology is extrapolated beyond the calibrated table: " +
-                         run.extrapolation_reason);
-  }
-  const bool prefixed = run.piers.size() > 1;
-  for (const PierFootprint& pier : run.piers) {
-    PierAssessment p;
-    p.pier = pier;
-    // D: the face's projected width across the approach flow as the probes took it (format 2),
-    // else the footprint's extent across x, the flow direction of both scenes
-    p.width_normal_m = run.series_format >= 2 ? run.series_piers[a.piers.size()].face_width_m
-                                              : projected_width_m(pier);
-    const std::string prefix = prefixed ? pier.label + "_" : "";
-    const auto t = column(run, "t_s");
-    const auto v = column(run, prefix + "v_impact_m_s");
-    const bool face = run.series_format >= 2;
-    const auto net = column(run, prefix + (face ? "F_N" : "Fx_N"));
-    const auto force = face ? column(run, prefix + "face_F_N") : net;
-    p.load_component = face ? "impact face" : "whole pier";
-    p.t_s.assign(t.begin(), t.end());
-    p.force_N.assign(force.begin(), force.end());
-    p.net_force_N.assign(net.begin(), net.end());
-    p.v_m_s.assign(v.begin(), v.end());
-    if (p.t_s.empty()) {
-      throw RunDirError(fmt::format("{}: the series holds no sample", run.series_file.string()));
-    }
-    p.loads = assess_loads(t, force, v, run.rate_Hz, s.filter, s.settle);
-    p.net_loads = face ? assess_loads(t, net, v, run.rate_Hz, s.filter, s.settle) : p.loads;
-    if (!face) {
-      p.pier_loads.unavailable_reason = fmt::format(
-          "the series is of format {} (an older pierflow wrote it): it holds the net force on "
-          "the whole pier only, so the load on the impact face, the overturning moment and the "
-          "face-pressure profile are not known; `loads` is the net streamwise load",
-          run.series_format);
-      a.warnings.push_back("series format 1: " + p.pier_loads.unavailable_reason);
-    }
-    p.flow.v_m_s = p.loads.approach_velocity_m_s;
-    p.flow.v_how = fmt::format(
-        "maximum of the filtered impact velocity (eq. 23) between the arrival at t = {:.3g} s "
-        "and the peak, reached at t = {:.3g} s",
-        p.loads.arrival_time_s, p.loads.approach_velocity_time_s);
-    const std::size_t g = nearest_in_time(run.deposits, p.loads.peak_time_s);
-    p.flow.grid_time_s = run.deposits[g].t_s;
-    p.flow.h_m =
-        p.loads.reached ? upstream_depth_m(run.deposits[g].grid, pier, p.width_normal_m) : 0.0;
-    p.flow.h_how = fmt::format(
-        "mean equivalent thickness of the deposit-grid cells 0.5 D to 1.5 D upstream of the "
-        "impact face, across the pier width, at t = {:.3g} s (the output nearest the peak)",
-        p.flow.grid_time_s);
-    p.flow.rho_kg_m3 = run.density_kg_m3;
-    p.flow.rho_how = "reference density of the material (no snapshot near the peak)";
-    std::vector<WakeExtent> wake;
-    for (const TimedGrid& tg : run.deposits) {
-      wake.push_back(measure_wake(tg.grid, pier, threshold, tg.t_s));
-    }
-    p.vacuum = summarise_wake(std::move(wake), a.wet_threshold_m);
-    deposit_figures(run.deposits.back().grid, pier, threshold, p.deposit);
-    p.deposit.final_time_s = run.deposits.back().t_s;
-    if (face) p.pier_loads = pier_load_figures(run, run.series_piers[a.piers.size()], prefix, p, s);
-    a.piers.push_back(std::move(p));
-  }
+}
 
-  // Snapshots: run-up at the impact face of every pier, and the density near it at the peak.
-  std::vector<std::size_t> peak_snapshot(a.piers.size(), 0);
-  for (std::size_t k = 0; k < a.piers.size(); ++k) {
+// Series of format 2 hold the load on the impact face, the moment and the face pressures
+// besides the net force on the whole pier; those of format 1 the net force only.
+bool has_face_series(const RunRecord& run) {
+  return run.series_format >= 2;
+}
+
+// The prefix of pier k's columns in series.csv: none when the scene has one pier.
+std::string column_prefix(const RunRecord& run, std::size_t k) {
+  return run.piers.size() > 1 ? run.piers[k].label + "_" : "";
+}
+
+// Pier k with its raw series and their loads: on the impact face (format 2) or, from an older
+// series, on the whole pier; and always the net load on the whole pier.
+PierAssessment loads_of_pier(const RunRecord& run, std::size_t k, const Settings& s) {
+  PierAssessment p;
+  p.pier = run.piers[k];
+  const bool face = has_face_series(run);
+  // D: the face's projected width across the approach flow as the probes took it (format 2),
+  // else the footprint's extent across x, the flow direction of both scenes
+  p.width_normal_m = face ? run.series_piers[k].face_width_m : projected_width_m(p.pier);
+  const std::string prefix = column_prefix(run, k);
+  const auto t = column(run, "t_s");
+  const auto v = column(run, prefix + "v_impact_m_s");
+  const auto net = column(run, prefix + (face ? "F_N" : "Fx_N"));
+  const auto force = face ? column(run, prefix + "face_F_N") : net;
+  p.load_component = face ? "impact face" : "whole pier";
+  p.t_s.assign(t.begin(), t.end());
+  p.force_N.assign(force.begin(), force.end());
+  p.net_force_N.assign(net.begin(), net.end());
+  p.v_m_s.assign(v.begin(), v.end());
+  if (p.t_s.empty()) {
+    throw RunDirError(fmt::format("{}: the series holds no sample", run.series_file.string()));
+  }
+  p.loads = assess_loads(t, force, v, run.rate_Hz, s.filter, s.settle);
+  p.net_loads = face ? assess_loads(t, net, v, run.rate_Hz, s.filter, s.settle) : p.loads;
+  return p;
+}
+
+// The approach flow the empirical formulas take: the velocity from the loads, the depth from the
+// deposit grid nearest the peak, and the material's density until face_runup_and_density()
+// finds the density at the impact face.
+FlowAtPier approach_flow(const RunRecord& run, const PierAssessment& p) {
+  FlowAtPier f;
+  f.v_m_s = p.loads.approach_velocity_m_s;
+  f.v_how = fmt::format(
+      "maximum of the filtered impact velocity (eq. 23) between the arrival at t = {:.3g} s "
+      "and the peak, reached at t = {:.3g} s",
+      p.loads.arrival_time_s, p.loads.approach_velocity_time_s);
+  const std::size_t g = nearest_in_time(run.deposits, p.loads.peak_time_s);
+  f.grid_time_s = run.deposits[g].t_s;
+  f.h_m = p.loads.reached ? upstream_depth_m(run.deposits[g].grid, p.pier, p.width_normal_m) : 0.0;
+  f.h_how = fmt::format(
+      "mean equivalent thickness of the deposit-grid cells 0.5 D to 1.5 D upstream of the "
+      "impact face, across the pier width, at t = {:.3g} s (the output nearest the peak)",
+      f.grid_time_s);
+  f.rho_kg_m3 = run.density_kg_m3;
+  f.rho_how = "reference density of the material (no snapshot near the peak)";
+  return f;
+}
+
+// The vacuum zone over the run and the final deposit around the pier, from the deposit grids.
+void wake_and_deposit(const RunRecord& run, double wet_threshold_m, PierAssessment& p) {
+  // a column holding exactly the threshold counts as wet whatever the rounding of its thickness
+  const double threshold = wet_threshold_m * (1.0 - 1e-9);
+  std::vector<WakeExtent> wake;
+  for (const TimedGrid& tg : run.deposits) {
+    wake.push_back(measure_wake(tg.grid, p.pier, threshold, tg.t_s));
+  }
+  p.vacuum = summarise_wake(std::move(wake), wet_threshold_m);
+  deposit_figures(run.deposits.back().grid, p.pier, threshold, p.deposit);
+  p.deposit.final_time_s = run.deposits.back().t_s;
+}
+
+// What the series and the deposit grids give of pier k: loads, approach flow, vacuum zone,
+// deposit and, from a series of format 2, base shear, moment and face pressures.
+PierAssessment assess_pier(const RunRecord& run, std::size_t k, double wet_threshold_m,
+                           const Settings& s) {
+  PierAssessment p = loads_of_pier(run, k, s);
+  if (!has_face_series(run)) {
+    p.pier_loads.unavailable_reason = fmt::format(
+        "the series is of format {} (an older pierflow wrote it): it holds the net force on "
+        "the whole pier only, so the load on the impact face, the overturning moment and the "
+        "face-pressure profile are not known; `loads` is the net streamwise load",
+        run.series_format);
+  }
+  p.flow = approach_flow(run, p);
+  wake_and_deposit(run, wet_threshold_m, p);
+  if (has_face_series(run)) {
+    p.pier_loads = pier_load_figures(run, run.series_piers[k], column_prefix(run, k), p, s);
+  }
+  return p;
+}
+
+report::VtuSnapshot read_snapshot(const std::filesystem::path& file) {
+  try {
+    return report::read_vtu_file(file, {"kind", "density_kg_m3"});
+  } catch (const std::exception& e) {
+    throw RunDirError(e.what());
+  }
+}
+
+// The fluid of one snapshot on a pier's impact side within `band_m` of its outline.
+struct FluidAtFace {
+  double top_m = 0.0;  // highest fluid surface above the pier's base
+  double density_sum_kg_m3 = 0.0;
+  std::size_t particles = 0;
+};
+
+FluidAtFace fluid_at_face(const report::VtuSnapshot& snap, const PierFootprint& pier, double band_m,
+                          double dx_m) {
+  const std::vector<double>& kind = snap.point_data.at("kind").values;
+  const std::vector<double>& rho = snap.point_data.at("density_kg_m3").values;
+  FluidAtFace f;
+  for (std::size_t i = 0; i < snap.points; ++i) {
+    if (kind[i] != 0.0 || snap.x_m[i] > pier.x_m) continue;  // fluid on the impact side
+    if (signed_distance_m(pier, snap.x_m[i], snap.y_m[i]) > band_m) continue;
+    f.top_m = std::max(f.top_m, snap.z_m[i] + 0.5 * dx_m - pier.base_z_m);
+    f.density_sum_kg_m3 += rho[i];
+    ++f.particles;
+  }
+  return f;
+}
+
+// Run-up at the impact face of every pier in every snapshot, and the density near the face in
+// the snapshot nearest the pier's peak.
+void face_runup_and_density(const RunRecord& run, const Settings& s,
+                            std::vector<PierAssessment>& piers) {
+  std::vector<std::size_t> peak_snapshot(piers.size(), 0);
+  for (std::size_t k = 0; k < piers.size(); ++k) {
     if (!run.snapshots.empty()) {
-      peak_snapshot[k] = nearest_in_time(run.snapshots, a.piers[k].loads.peak_time_s);
+      peak_snapshot[k] = nearest_in_time(run.snapshots, piers[k].loads.peak_time_s);
     }
   }
   const double band = s.face_band_over_dx * run.dx_m;
   for (std::size_t si = 0; si < run.snapshots.size(); ++si) {
-    report::VtuSnapshot snap;
-    try {
-      snap = report::read_vtu_file(run.snapshots[si].file, {"kind", "density_kg_m3"});
-    } catch (const std::exception& e) {
-      throw RunDirError(e.what());
-    }
-    const std::vector<double>& kind = snap.point_data.at("kind").values;
-    const std::vector<double>& rho = snap.point_data.at("density_kg_m3").values;
-    for (std::size_t k = 0; k < a.piers.size(); ++k) {
-      PierAssessment& p = a.piers[k];
-      double top = 0.0, rho_sum = 0.0;
-      std::size_t n = 0;
-      for (std::size_t i = 0; i < snap.points; ++i) {
-        if (kind[i] != 0.0 || snap.x_m[i] > p.pier.x_m) continue;  // fluid on the impact side
-        if (signed_distance_m(p.pier, snap.x_m[i], snap.y_m[i]) > band) continue;
-        top = std::max(top, snap.z_m[i] + 0.5 * run.dx_m - p.pier.base_z_m);
-        rho_sum += rho[i];
-        ++n;
+    const double t = run.snapshots[si].t_s;
+    const report::VtuSnapshot snap = read_snapshot(run.snapshots[si].file);
+    for (std::size_t k = 0; k < piers.size(); ++k) {
+      PierAssessment& p = piers[k];
+      const FluidAtFace f = fluid_at_face(snap, p.pier, band, run.dx_m);
+      p.deposit.runup_t_s.push_back(t);
+      p.deposit.runup_height_m.push_back(f.particles ? f.top_m : 0.0);
+      if (f.particles && f.top_m > p.deposit.runup_height_max_m) {
+        p.deposit.runup_height_max_m = f.top_m;
+        p.deposit.runup_time_s = t;
       }
-      p.deposit.runup_t_s.push_back(run.snapshots[si].t_s);
-      p.deposit.runup_height_m.push_back(n ? top : 0.0);
-      if (n && top > p.deposit.runup_height_max_m) {
-        p.deposit.runup_height_max_m = top;
-        p.deposit.runup_time_s = run.snapshots[si].t_s;
-      }
-      if (si == peak_snapshot[k] && n && p.loads.reached) {
-        p.flow.rho_kg_m3 = rho_sum / static_cast<double>(n);
+      if (si == peak_snapshot[k] && f.particles && p.loads.reached) {
+        p.flow.rho_kg_m3 = f.density_sum_kg_m3 / static_cast<double>(f.particles);
         p.flow.rho_how = fmt::format(
             "mean density of the {} fluid particles within {:g} dx of the impact face at "
             "t = {:.3g} s (the snapshot nearest the peak)",
-            n, s.face_band_over_dx, run.snapshots[si].t_s);
+            f.particles, s.face_band_over_dx, t);
       }
     }
   }
-  if (run.snapshots.empty()) a.warnings.push_back("no snapshots: run-up is not assessed");
+}
 
-  for (PierAssessment& p : a.piers) {
-    p.regime = regime_of(p.flow, run.viscosity_Pa_s, run.turbulence_closure);
-    p.deposit.runup_m = std::max(0.0, p.deposit.runup_height_max_m - p.flow.h_m);
-    p.deposit.runup_empirical_m =
-        empirical::runup_empirical_m(p.flow.v_m_s, 0.5 * std::numbers::pi);
-    const double attack_deg = std::remainder(p.pier.orientation_deg, 180.0);
-    const double attack = attack_deg * std::numbers::pi / 180.0;
-    const double k1 = empirical::hec18_k1(p.pier.shape == "rectangle", attack_deg);
-    const double k2 = empirical::hec18_k2(p.pier.length_m, p.pier.width_m, attack);
-    const double a_w = p.pier.width_m;
-    const bool regime_known = p.regime.verdict != "none";
-    if (regime_known) {
-      p.scour_depth_m = empirical::hec18_scour_m(k1, k2, 1.1, a_w, p.flow.h_m, p.regime.froude);
-      if (p.pier.shape != "rectangle" && std::abs(attack) < 1e-9) {
-        p.scour_depth_m = std::min(p.scour_depth_m, (p.regime.froude <= 0.8 ? 2.4 : 3.0) * a_w);
-      }
-    }
-    if (run.boulder_m && p.loads.reached) {
-      p.boulder_force_N =
-          empirical::boulder_hertz_force_N(s.boulder_k_c, p.flow.v_m_s, 0.5 * *run.boulder_m);
-    }
-    p.cross_checks = cross_checks(p, run, s);
-    RuleInputs& in = p.rule_inputs;
-    in.debris_class = run.debris_class;
-    in.reached = p.loads.reached;
-    if (regime_known) in.froude = p.regime.froude;
-    in.reynolds = p.regime.reynolds;
-    in.regime = p.regime.verdict;
-    in.flow_depth_m = p.flow.h_m;
-    in.approach_velocity_m_s = p.flow.v_m_s;
-    in.peak_N = p.loads.peak_N;
-    in.static_N = p.loads.static_N;
-    in.load_on = p.load_component;
-    in.runup_height_m = p.deposit.runup_height_max_m;
-    in.runup_empirical_m = p.deposit.runup_empirical_m;
-    in.deposit_at_pier_m = p.deposit.depth_at_pier_m;
-    in.wake_formed = p.vacuum.opens_at_s.has_value();
-    in.wake_closes_at_s = p.vacuum.closes_at_s;
-    in.pier_width_m = p.width_normal_m;
-    in.pier_length_m = p.pier.length_m;
-    in.pier_shape = p.pier.shape;
-    in.pier_orientation_deg = p.pier.orientation_deg;
-    in.scour_depth_m = p.scour_depth_m;
-    in.scour_width_m = a_w;
-    in.scour_k1 = k1;
-    in.scour_k2 = k2;
-    in.boulder_force_N = p.boulder_force_N;
-    in.deck_clearance_m = run.deck_clearance_m;
-    in.opening_width_m = run.opening_width_m;
-    in.foundation_depth_m = run.foundation_depth_m;
-    in.boulder_m = run.boulder_m;
-    p.risk = apply_rules(in);
+// HEC-18 local scour at the pier (docs/assessment.md §2) and the factors it took.
+struct LocalScour {
+  double depth_m = 0.0;       // 0 where the regime, and so Fr, is not known
+  double width_m = 0.0;       // a: the pier's width across its long axis
+  double k1 = 1.0, k2 = 1.0;  // nose-shape and angle-of-attack factors
+};
+
+LocalScour local_scour(const PierAssessment& p) {
+  LocalScour scour;
+  const bool square_nose = p.pier.shape == site::PierShape::rectangle;
+  const double attack_deg = std::remainder(p.pier.orientation_deg, 180.0);
+  const double attack = attack_deg * std::numbers::pi / 180.0;
+  scour.k1 = empirical::hec18_k1(square_nose, attack_deg);
+  scour.k2 = empirical::hec18_k2(p.pier.length_m, p.pier.width_m, attack);
+  scour.width_m = p.pier.width_m;
+  if (p.regime.verdict == FlowRegime::none) return scour;
+  scour.depth_m =
+      empirical::hec18_scour_m(scour.k1, scour.k2, 1.1, scour.width_m, p.flow.h_m, p.regime.froude);
+  // the cap of round noses aligned with the flow (empirical.hpp)
+  if (!square_nose && std::abs(attack) < 1e-9) {
+    scour.depth_m = std::min(scour.depth_m, (p.regime.froude <= 0.8 ? 2.4 : 3.0) * scour.width_m);
   }
+  return scour;
+}
+
+RuleInputs rule_inputs(const PierAssessment& p, const RunRecord& run, const LocalScour& scour) {
+  RuleInputs in;
+  in.debris_class = run.debris_class;
+  in.reached = p.loads.reached;
+  if (p.regime.verdict != FlowRegime::none) in.froude = p.regime.froude;
+  in.reynolds = p.regime.reynolds;
+  in.regime = p.regime.verdict;
+  in.flow_depth_m = p.flow.h_m;
+  in.approach_velocity_m_s = p.flow.v_m_s;
+  in.peak_N = p.loads.peak_N;
+  in.static_N = p.loads.static_N;
+  in.load_on = p.load_component;
+  in.runup_height_m = p.deposit.runup_height_max_m;
+  in.runup_empirical_m = p.deposit.runup_empirical_m;
+  in.deposit_at_pier_m = p.deposit.depth_at_pier_m;
+  in.wake_formed = p.vacuum.opens_at_s.has_value();
+  in.wake_closes_at_s = p.vacuum.closes_at_s;
+  in.pier_width_m = p.width_normal_m;
+  in.pier_length_m = p.pier.length_m;
+  in.pier_shape = p.pier.shape;
+  in.pier_orientation_deg = p.pier.orientation_deg;
+  in.scour_depth_m = scour.depth_m;
+  in.scour_width_m = scour.width_m;
+  in.scour_k1 = scour.k1;
+  in.scour_k2 = scour.k2;
+  in.boulder_force_N = p.boulder_force_N;
+  in.deck_clearance_m = run.deck_clearance_m;
+  in.opening_width_m = run.opening_width_m;
+  in.foundation_depth_m = run.foundation_depth_m;
+  in.boulder_m = run.boulder_m;
+  return in;
+}
+
+// Regime, run-up rise, scour, boulder impact, cross-checks and the rules of a pier whose flow
+// and run-up are known.
+void judge_pier(PierAssessment& p, const RunRecord& run, const Settings& s) {
+  p.regime = regime_of(p.flow, run.viscosity_Pa_s, run.turbulence_closure);
+  p.deposit.runup_m = std::max(0.0, p.deposit.runup_height_max_m - p.flow.h_m);
+  p.deposit.runup_empirical_m = empirical::runup_empirical_m(p.flow.v_m_s, 0.5 * std::numbers::pi);
+  const LocalScour scour = local_scour(p);
+  p.scour_depth_m = scour.depth_m;
+  if (run.boulder_m && p.loads.reached) {
+    p.boulder_force_N =
+        empirical::boulder_hertz_force_N(s.boulder_k_c, p.flow.v_m_s, 0.5 * *run.boulder_m);
+  }
+  p.cross_checks = cross_checks(p, run, s);
+  p.rule_inputs = rule_inputs(p, run, scour);
+  p.risk = apply_rules(p.rule_inputs);
+}
+
+}  // namespace
+
+Assessment assess_run(RunRecord run, const Settings& s) {
+  check_assessable(run, s);
+  Assessment a;
+  a.settings = s;
+  a.warnings = run.warnings;
+  a.wet_threshold_m =
+      s.wet_particles_per_cell * run.dx_m * run.dx_m * run.dx_m / (run.cell_m * run.cell_m);
+  if (run.extrapolated) {
+    a.warnings.push_back("the rheology is extrapolated beyond the calibrated table: " +
+                         run.extrapolation_reason);
+  }
+  for (std::size_t k = 0; k < run.piers.size(); ++k) {
+    a.piers.push_back(assess_pier(run, k, a.wet_threshold_m, s));
+    if (!has_face_series(run)) {
+      a.warnings.push_back("series format 1: " + a.piers.back().pier_loads.unavailable_reason);
+    }
+  }
+  face_runup_and_density(run, s, a.piers);
+  if (run.snapshots.empty()) a.warnings.push_back("no snapshots: run-up is not assessed");
+  // after the snapshots: Re, the cross-checks and the run-up rise take what they found
+  for (PierAssessment& p : a.piers) judge_pier(p, run, s);
   for (std::size_t k = 1; k < a.piers.size(); ++k) {
     if (a.piers[k].loads.peak_N > a.piers[a.governing].loads.peak_N) a.governing = k;
   }

@@ -250,7 +250,7 @@ json assessment_json(const Assessment& a) {
         {"Fr", in.froude ? json(*in.froude) : json(nullptr)},
         {"eta_Pa_s", p.regime.eta_Pa_s},
         {"Re_formula", "Re = v rho h / eta_b (docs/theory.md eq. 24, length = flow depth h)"},
-        {"verdict", p.regime.verdict},
+        {"verdict", to_string(p.regime.verdict)},
         {"limits", fmt::format("laminar below {:g}, turbulent above {:g} (docs/theory.md eq. 24)",
                                material::kLowerCriticalReynolds, material::kUpperCriticalReynolds)},
         {"note", p.regime.note}}},

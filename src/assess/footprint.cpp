@@ -21,8 +21,8 @@ double signed_distance_m(const PierFootprint& p, double x, double y) {
   double u, w;
   to_local(p, x, y, u, w);
   const double r = 0.5 * p.width_m;
-  if (p.shape == "cylinder") return std::hypot(u, w) - r;
-  if (p.shape == "round-ended") {
+  if (p.shape == site::PierShape::cylinder) return std::hypot(u, w) - r;
+  if (p.shape == site::PierShape::round_ended) {
     const double half = std::max(0.0, 0.5 * p.length_m - r);
     const double du = std::max(std::abs(u) - half, 0.0);
     return std::hypot(du, w) - r;
@@ -57,12 +57,13 @@ void outline(const PierFootprint& p, std::vector<double>& x, std::vector<double>
   const double a = p.orientation_deg * std::numbers::pi / 180.0;
   const double r = 0.5 * p.width_m;
   std::vector<double> u, w;
-  if (p.shape == "rectangle") {
+  if (p.shape == site::PierShape::rectangle) {
     const double h = 0.5 * p.length_m;
     u = {-h, h, h, -h};
     w = {-r, -r, r, r};
   } else {
-    const double half = p.shape == "cylinder" ? 0.0 : std::max(0.0, 0.5 * p.length_m - r);
+    const double half =
+        p.shape == site::PierShape::cylinder ? 0.0 : std::max(0.0, 0.5 * p.length_m - r);
     constexpr int kArc = 24;
     for (int end = 0; end < 2; ++end) {
       const double cu = end == 0 ? half : -half;

@@ -24,11 +24,16 @@ std::vector<Rule> make_table() {
       {"blockage-viscous", Topic::blockage, "debris class viscous",
        "Liang et al. 2021 (docs/assessment.md §9): viscous flows pile up around the pier and the "
        "deposit can block the opening",
-       1, [](const RuleInputs& in) { return in.reached && in.debris_class == "viscous"; },
+       1,
+       [](const RuleInputs& in) {
+         return in.reached && in.debris_class == material::DebrisClass::viscous;
+       },
        [](const RuleInputs&) {
          return std::string("viscous debris piles up around the pier and can block the opening");
        },
-       [](const RuleInputs& in) { return fmt::format("debris class {}", in.debris_class); }});
+       [](const RuleInputs& in) {
+         return fmt::format("debris class {}", material::to_string(in.debris_class));
+       }});
   t.push_back(
       {"blockage-low-froude", Topic::blockage, "Fr < 1 at the pier",
        "candidate rule (docs/assessment.md §6); subcritical flow decelerates at the pier and "
@@ -147,8 +152,8 @@ std::vector<Rule> make_table() {
        "flows intensifies erosion at the foundation",
        0,
        [](const RuleInputs& in) {
-         return in.reached && in.debris_class == "low-viscous" && in.froude &&
-                *in.froude >= kLowFroude && in.regime != "laminar" && in.wake_formed &&
+         return in.reached && in.debris_class == material::DebrisClass::low_viscous && in.froude &&
+                *in.froude >= kLowFroude && in.regime != FlowRegime::laminar && in.wake_formed &&
                 in.wake_closes_at_s.has_value();
        },
        [](const RuleInputs&) {
@@ -159,7 +164,7 @@ std::vector<Rule> make_table() {
        [](const RuleInputs& in) {
          return fmt::format(
              "low-viscous flow, Fr {:.3g}, Re {:.3g} ({}), vacuum zone closes at t = {:.3g} s",
-             *in.froude, in.reynolds, in.regime, *in.wake_closes_at_s);
+             *in.froude, in.reynolds, to_string(in.regime), *in.wake_closes_at_s);
        }});
   auto because_scour = [](const RuleInputs& in) {
     return fmt::format(
@@ -251,16 +256,16 @@ std::vector<Rule> make_table() {
                0,
                [](const RuleInputs& in) {
                  const bool skewed =
-                     in.pier_shape != "cylinder" &&
+                     in.pier_shape != site::PierShape::cylinder &&
                      std::abs(std::remainder(in.pier_orientation_deg, 180.0)) > kNoseAlignment_deg;
-                 return in.reached && (in.pier_shape == "rectangle" || skewed);
+                 return in.reached && (in.pier_shape == site::PierShape::rectangle || skewed);
                },
                [](const RuleInputs&) {
                  return std::string("use a round or pointed pier nose aligned with the flow");
                },
                [](const RuleInputs& in) {
                  return fmt::format("pier shape {}, long axis at {:g} deg to the flow",
-                                    in.pier_shape, in.pier_orientation_deg);
+                                    site::to_string(in.pier_shape), in.pier_orientation_deg);
                }});
   t.push_back(
       {"protection-boulder", Topic::protection, "the site gives a design boulder",
@@ -281,6 +286,10 @@ std::vector<Rule> make_table() {
 }
 
 }  // namespace
+
+std::string_view to_string(FlowRegime regime) {
+  return kFlowRegimeNames[static_cast<std::size_t>(regime)];
+}
 
 std::string_view to_string(Topic topic) {
   switch (topic) {

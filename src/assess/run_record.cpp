@@ -1,5 +1,6 @@
 // Reading a run directory (docs/running.md) into a RunRecord.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <regex>
 #include <string>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "pierflow/assess/assessment.hpp"
 #include "pierflow/report/atomic_file.hpp"
@@ -36,6 +38,19 @@ double number(const json& j, std::string_view name, const fs::path& file) {
     throw RunDirError(fmt::format("{}: key '{}' is not a number", file.string(), name));
   }
   return v.get<double>();
+}
+
+// The value of the key `name`, one of the site file's spellings `names` (indexed by the enum).
+template <class Enum, std::size_t N>
+Enum named(const json& j, std::string_view name, const std::array<std::string_view, N>& names,
+           const fs::path& file) {
+  const json& v = key(j, name, file);
+  if (v.is_string()) {
+    const auto it = std::find(names.begin(), names.end(), v.get<std::string>());
+    if (it != names.end()) return static_cast<Enum>(it - names.begin());
+  }
+  throw RunDirError(fmt::format("{}: key '{}' is {}, not one of {}", file.string(), name, v.dump(),
+                                fmt::join(names, ", ")));
 }
 
 json read_json(const fs::path& file) {
@@ -80,7 +95,8 @@ RunRecord load_run(const fs::path& dir) {
   r.particles_fluid = key(run, "particles_fluid", summary_file).get<std::size_t>();
   r.particles_boundary = key(run, "particles_boundary", summary_file).get<std::size_t>();
   const json& m = key(summary, "material", summary_file);
-  r.debris_class = key(m, "class", summary_file).get<std::string>();
+  r.debris_class =
+      named<material::DebrisClass>(m, "class", material::kDebrisClassNames, summary_file);
   r.density_kg_m3 = number(m, "density_kg_m3", summary_file);
   r.viscosity_Pa_s = number(m, "viscosity_Pa_s", summary_file);
   r.unit_weight_kN_m3 = number(m, "unit_weight_kN_m3", summary_file);
@@ -95,7 +111,7 @@ RunRecord load_run(const fs::path& dir) {
   for (const json& p : key(summary, "piers", summary_file)) {
     PierFootprint f;
     f.label = key(p, "label", summary_file).get<std::string>();
-    f.shape = key(p, "shape", summary_file).get<std::string>();
+    f.shape = named<site::PierShape>(p, "shape", site::kPierShapeNames, summary_file);
     f.width_m = number(p, "width_m", summary_file);
     f.length_m = number(p, "length_m", summary_file);
     f.height_m = number(p, "height_m", summary_file);

@@ -95,7 +95,8 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
                        runs[k]->run.dx_m, runs[k]->run.particles_fluid);
   });
   add_row("debris", [&](std::size_t k) {
-    return fmt::format("{}, {:g} kN/m^3, eta_b {:g} Pa s", runs[k]->run.debris_class,
+    return fmt::format("{}, {:g} kN/m^3, eta_b {:g} Pa s",
+                       material::to_string(runs[k]->run.debris_class),
                        runs[k]->run.unit_weight_kN_m3, runs[k]->run.viscosity_Pa_s);
   });
   for (std::size_t r = 0; r < rows.front().size(); ++r) {

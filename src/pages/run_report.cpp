@@ -112,28 +112,36 @@ std::string run_line(const assess::Assessment& a) {
       "{} scene, resolution {} (dx = {:g} m), {} fluid and {} boundary particles; "
       "debris class {}, {:g} kN/m^3, density {:.4g} kg/m^3, Bingham viscosity {:g} Pa s",
       a.run.scene_type, a.run.resolution, a.run.dx_m, a.run.particles_fluid,
-      a.run.particles_boundary, a.run.debris_class, a.run.unit_weight_kN_m3, a.run.density_kg_m3,
-      a.run.viscosity_Pa_s);
+      a.run.particles_boundary, material::to_string(a.run.debris_class), a.run.unit_weight_kN_m3,
+      a.run.density_kg_m3, a.run.viscosity_Pa_s);
 }
 
-}  // namespace
-
-std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) {
-  const assess::PierAssessment& p = a.main();
-  const assess::LoadFigures& L = p.loads;
-  std::string h = fmt::format(
+// The document's head, the title and the run line.
+std::string head_html(const assess::Assessment& a) {
+  return fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<link rel=\"icon\" href=\"data:,\">\n<title>pierflow assessment: {0}</title>\n"
       "<style>{1}</style>\n</head>\n<body>\n<h1>Debris-flow assessment of {2}: {0}</h1>\n"
       "<p class=\"sub\">{3}</p>\n",
-      escape_xml(a.run.site_name), kStyle, escape_xml(p.pier.label), escape_xml(run_line(a)));
+      escape_xml(a.run.site_name), kStyle, escape_xml(a.main().pier.label),
+      escape_xml(run_line(a)));
+}
+
+std::string warnings_html(const assess::Assessment& a) {
+  std::string h;
   for (const std::string& w : a.warnings) {
     h += fmt::format("<div class=\"warn\"><b>warning:</b> {}</div>\n", escape_xml(w));
   }
-  // First screen.
-  h += "<div class=\"glance\">\n";
+  return h;
+}
+
+// The first screen: the cards an engineer reads first, what to do last.
+std::string glance_html(const assess::Assessment& a) {
+  const assess::PierAssessment& p = a.main();
+  const assess::LoadFigures& L = p.loads;
   const std::string on = detail::load_name(p);
+  std::string h = "<div class=\"glance\">\n";
   h += fmt::format(
       "<div class=\"card\"><h3>Peak load, {} (simulated)</h3><div class=\"big\">{}</div>"
       "<small>streamwise, {} at t = {:.3g} s; raw maximum {}; whole pier (net) {}</small></div>\n",
@@ -154,44 +162,64 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
       "<div class=\"card\"><h3>Amplification and regime</h3><div class=\"big\">{}</div>"
       "<small>peak / static; Re = {:.3g}, Fr = {:.3g}: {}</small></div>\n",
       L.amplification ? fmt::format("{:.3g}", *L.amplification) : "-", p.regime.reynolds,
-      p.regime.froude, escape_xml(p.regime.verdict));
+      p.regime.froude, escape_xml(std::string(assess::to_string(p.regime.verdict))));
   h += fmt::format(
       "<div class=\"card\"><h3>Base shear and overturning moment</h3><div "
       "class=\"big\">{}</div><small>{}</small></div>\n",
       escape_xml(pier_headline(p)), escape_xml(pier_detail(p)));
   h += "<div class=\"card todo\"><h3>What to do</h3>" +
        findings_list(p.risk.recommendations, true) + "</div>\n</div>\n";
-  h += "<p><b>Simulated</b> (3-D SPH, continuum Bingham debris, docs/theory.md): the force and "
-       "impact velocity series, the vacuum zone, the deposit and the run-up. <span "
-       "class=\"emp\">Empirical</span> "
-       "(formulas from the literature, not simulated): the cross-check loads, the boulder impact, "
-       "the empirical run-up and the HEC-18 local scour. Block stones are not in the continuum "
-       "model.</p>\n";
+  return h;
+}
+
+// Which figures are simulated and which empirical, and where the model is out of its range.
+std::string provenance_html(const assess::PierAssessment& p) {
+  std::string h =
+      "<p><b>Simulated</b> (3-D SPH, continuum Bingham debris, docs/theory.md): the force and "
+      "impact velocity series, the vacuum zone, the deposit and the run-up. <span "
+      "class=\"emp\">Empirical</span> "
+      "(formulas from the literature, not simulated): the cross-check loads, the boulder impact, "
+      "the empirical run-up and the HEC-18 local scour. Block stones are not in the continuum "
+      "model.</p>\n";
   if (!p.regime.note.empty()) {
     h += fmt::format("<div class=\"warn\"><b>model range:</b> {}</div>\n",
                      escape_xml(p.regime.note));
   }
+  return h;
+}
 
-  h += "<h2>Key figures</h2>\n<table>\n";
+std::string key_figures_html(const assess::Assessment& a) {
+  std::string h = "<h2>Key figures</h2>\n<table>\n";
   for (const detail::Row& r : detail::key_rows(a)) {
     h += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", escape_xml(r.label), escape_xml(r.value));
   }
-  h += "</table>\n";
+  return h + "</table>\n";
+}
 
-  h += "<h2>Loads</h2>\n<figure>" + fig.force + "</figure>\n";
+// The settle test as the loads were judged by it (docs/assessment.md §1).
+std::string settle_test_text(const assess::Assessment& a) {
+  const assess::LoadFigures& L = a.main().loads;
+  const assess::SettleCriteria& c = a.settings.settle;
+  return fmt::format(
+      "final window of clamp({:g} x record, {:g} s, {:g} s) = {:.3g}-{:.3g} s; "
+      "filtered force within +-{:g} % of its window mean ({:.4g} N, range "
+      "{:.4g}-{:.4g} N); mean impact velocity in the window at most {:g} % of "
+      "the approach velocity",
+      c.window_fraction, c.min_window_s, c.max_window_s, L.window_start_s, L.window_end_s,
+      100 * c.band_fraction, L.window_mean_N, L.window_min_N, L.window_max_N,
+      100 * c.rest_velocity_fraction);
+}
+
+// The force figure, what the loads are, the filter and the settle test, and the face-pressure
+// profile.
+std::string loads_html(const assess::Assessment& a, const RunFigures& fig) {
+  const assess::PierAssessment& p = a.main();
+  const assess::LoadFigures& L = p.loads;
+  std::string h = "<h2>Loads</h2>\n<figure>" + fig.force + "</figure>\n";
   h += "<p>" + escape_xml(load_definitions(p)) + "</p>\n";
   h += fmt::format("<p>Filter: {}. Static load ({}): {}. Settle test: {}.</p>\n",
-                   escape_xml(a.settings.filter.kind()), escape_xml(on),
-                   escape_xml(detail::static_text(L)),
-                   escape_xml(fmt::format(
-                       "final window of clamp({:g} x record, {:g} s, {:g} s) = {:.3g}-{:.3g} s; "
-                       "filtered force within +-{:g} % of its window mean ({:.4g} N, range "
-                       "{:.4g}-{:.4g} N); mean impact velocity in the window at most {:g} % of "
-                       "the approach velocity",
-                       a.settings.settle.window_fraction, a.settings.settle.min_window_s,
-                       a.settings.settle.max_window_s, L.window_start_s, L.window_end_s,
-                       100 * a.settings.settle.band_fraction, L.window_mean_N, L.window_min_N,
-                       L.window_max_N, 100 * a.settings.settle.rest_velocity_fraction)));
+                   escape_xml(a.settings.filter.kind()), escape_xml(detail::load_name(p)),
+                   escape_xml(detail::static_text(L)), escape_xml(settle_test_text(a)));
   if (!L.not_settled_reasons.empty()) {
     h += "<p>Not settled because:</p><ul>";
     for (const std::string& r : L.not_settled_reasons) h += "<li>" + escape_xml(r) + "</li>";
@@ -206,8 +234,11 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
       h += "</ul>\n";
     }
   }
+  return h;
+}
 
-  h += "<h2>Empirical cross-checks <span class=\"emp\">(not simulated)</span></h2>\n";
+std::string cross_checks_html(const assess::PierAssessment& p) {
+  std::string h = "<h2>Empirical cross-checks <span class=\"emp\">(not simulated)</span></h2>\n";
   h += fmt::format(
       "<p>Inputs from the simulation near the pier: v = {:.3g} m/s ({}); h = {:.3g} m ({}); "
       "rho = {:.4g} kg/m^3 ({}); D = {:.3g} m (pier width normal to the flow).</p>\n",
@@ -225,9 +256,13 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
         c.ratio ? fmt::format("{:.3g}", *c.ratio) : "-", escape_xml(c.source),
         c.note.empty() ? "" : "<br><small>" + escape_xml(c.note) + "</small>");
   }
-  h += "</table>\n";
+  return h + "</table>\n";
+}
 
-  h += "<h2>Flow around the pier</h2>\n<figure>" + fig.velocity + "</figure>\n";
+// Impact velocity, vacuum zone, run-up and deposit.
+std::string flow_around_pier_html(const assess::Assessment& a, const RunFigures& fig) {
+  const assess::PierAssessment& p = a.main();
+  std::string h = "<h2>Flow around the pier</h2>\n<figure>" + fig.velocity + "</figure>\n";
   h += "<figure>" + fig.vacuum + "</figure>\n";
   h += fmt::format(
       "<p>Vacuum zone (dry wake): largest length {} at t = {:.3g} s, largest width {} at "
@@ -253,17 +288,25 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
       detail::number(p.deposit.max_thickness_m, "m"), p.deposit.wetted_area_m2,
       detail::number(p.deposit.runup_height_max_m, "m"), p.deposit.runup_time_s,
       detail::number(p.deposit.runup_m, "m"), detail::number(p.deposit.runup_empirical_m, "m"));
+  return h;
+}
 
-  h += "<h2>Flow regime</h2>\n";
-  h += fmt::format(
+std::string regime_html(const assess::PierAssessment& p) {
+  return fmt::format(
+      "<h2>Flow regime</h2>\n"
       "<p>Re = v rho h / eta_b = {:.3g} (eta_b = {:g} Pa s, docs/theory.md eq. 24), Fr = v / "
       "sqrt(g h) = {:.3g}: <b>{}</b> (laminar below {:g}, turbulent above {:g}). {}</p>\n",
-      p.regime.reynolds, p.regime.eta_Pa_s, p.regime.froude, escape_xml(p.regime.verdict),
+      p.regime.reynolds, p.regime.eta_Pa_s, p.regime.froude,
+      escape_xml(std::string(assess::to_string(p.regime.verdict))),
       material::kLowerCriticalReynolds, material::kUpperCriticalReynolds,
       escape_xml(p.regime.note));
+}
 
-  h += "<h2>Risk and recommendations</h2>\n<table>\n<tr><th>rule</th><th>topic</th><th>what</th>"
-       "<th>because</th></tr>\n";
+// Every rule that triggered, with the blockage points they add up to.
+std::string risk_html(const assess::PierAssessment& p) {
+  std::string h =
+      "<h2>Risk and recommendations</h2>\n<table>\n<tr><th>rule</th><th>topic</th><th>what</th>"
+      "<th>because</th></tr>\n";
   for (const auto* list : {&p.risk.reasons, &p.risk.recommendations}) {
     for (const assess::Finding& f : *list) {
       h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
@@ -271,31 +314,47 @@ std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) 
                        escape_xml(f.text), escape_xml(f.because));
     }
   }
-  h += fmt::format(
-      "</table>\n<p>Blockage: {} point(s), 0 low, 1-2 medium, 3 or more high. The rules and the "
-      "sources of their thresholds are listed in docs/assessment.md.</p>\n",
-      p.risk.points);
-  if (a.piers.size() > 1) {
+  return h + fmt::format(
+                 "</table>\n<p>Blockage: {} point(s), 0 low, 1-2 medium, 3 or more high. The "
+                 "rules and the sources of their thresholds are listed in "
+                 "docs/assessment.md.</p>\n",
+                 p.risk.points);
+}
+
+// One row per pier where the scene has several; nothing otherwise.
+std::string all_piers_html(const assess::Assessment& a) {
+  if (a.piers.size() < 2) return "";
+  std::string h = fmt::format(
+      "<h2>All piers</h2>\n<table><tr><th>pier</th><th>peak, {0}</th><th>static, {0}</th>"
+      "<th>peak, whole pier (net)</th><th>static, whole pier (net)</th><th>overturning moment "
+      "peak</th><th>blockage</th></tr>\n",
+      escape_xml(detail::load_name(a.main())));
+  for (const assess::PierAssessment& q : a.piers) {
     h += fmt::format(
-        "<h2>All piers</h2>\n<table><tr><th>pier</th><th>peak, {0}</th><th>static, {0}</th>"
-        "<th>peak, whole pier (net)</th><th>static, whole pier (net)</th><th>overturning moment "
-        "peak</th><th>blockage</th></tr>\n",
-        escape_xml(on));
-    for (const assess::PierAssessment& q : a.piers) {
-      h += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></"
-          "tr>\n",
-          q.pier.label, format_force(q.loads.peak_N), format_force(q.loads.static_N),
-          format_force(q.net_loads.peak_N), format_force(q.net_loads.static_N),
-          q.pier_loads.available ? detail::number(q.pier_loads.moment_peak_N_m, "N m") : "-",
-          q.risk.blockage);
-    }
-    h += "</table>\n";
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></"
+        "tr>\n",
+        q.pier.label, format_force(q.loads.peak_N), format_force(q.loads.static_N),
+        format_force(q.net_loads.peak_N), format_force(q.net_loads.static_N),
+        q.pier_loads.available ? detail::number(q.pier_loads.moment_peak_N_m, "N m") : "-",
+        q.risk.blockage);
   }
-  h += fmt::format("<p><small>pierflow; run directory {}; run {}.</small></p>\n</body>\n</html>\n",
-                   escape_xml(a.run.dir.filename().string()),
-                   a.run.complete ? "complete" : "incomplete");
-  return h;
+  return h + "</table>\n";
+}
+
+std::string footer_html(const assess::Assessment& a) {
+  return fmt::format(
+      "<p><small>pierflow; run directory {}; run {}.</small></p>\n</body>\n</html>\n",
+      escape_xml(a.run.dir.filename().string()), a.run.complete ? "complete" : "incomplete");
+}
+
+}  // namespace
+
+std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) {
+  const assess::PierAssessment& p = a.main();
+  return head_html(a) + warnings_html(a) + glance_html(a) + provenance_html(p) +
+         key_figures_html(a) + loads_html(a, fig) + cross_checks_html(p) +
+         flow_around_pier_html(a, fig) + regime_html(p) + risk_html(p) + all_piers_html(a) +
+         footer_html(a);
 }
 
 std::string run_report_markdown(const assess::Assessment& a) {
@@ -353,7 +412,8 @@ std::string run_report_markdown(const assess::Assessment& a) {
       "Wet threshold {:.3g} m (one particle per {:.3g} m cell). Regime: Re = {:.3g}, Fr = {:.3g}, "
       "{}.\n\n## Risk and recommendations\n\n| rule | topic | what | because "
       "|\n|---|---|---|---|\n",
-      a.wet_threshold_m, a.run.cell_m, p.regime.reynolds, p.regime.froude, p.regime.verdict);
+      a.wet_threshold_m, a.run.cell_m, p.regime.reynolds, p.regime.froude,
+      assess::to_string(p.regime.verdict));
   for (const auto* list : {&p.risk.reasons, &p.risk.recommendations}) {
     for (const assess::Finding& f : *list) {
       m += fmt::format("| {} | {} | {} | {} |\n", f.rule, assess::to_string(f.topic), f.text,

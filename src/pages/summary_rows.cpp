@@ -134,8 +134,9 @@ std::vector<Row> key_rows(const assess::Assessment& a) {
        fmt::format("{} (rise {} above h; empirical 1.6 v^2/2g: {})",
                    number(p.deposit.runup_height_max_m, "m"), number(p.deposit.runup_m, "m"),
                    number(p.deposit.runup_empirical_m, "m"))});
-  rows.push_back({"Re / Fr / regime", fmt::format("{:.3g} / {:.3g} / {}", p.regime.reynolds,
-                                                  p.regime.froude, p.regime.verdict)});
+  rows.push_back(
+      {"Re / Fr / regime", fmt::format("{:.3g} / {:.3g} / {}", p.regime.reynolds, p.regime.froude,
+                                       assess::to_string(p.regime.verdict))});
   rows.push_back({"blockage risk", p.risk.blockage});
   return rows;
 }

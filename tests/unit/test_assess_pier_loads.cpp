@@ -27,7 +27,7 @@ assess::RunRecord record(int format) {
   r.site_name = "synthetic";
   r.scene_type = "tank";
   r.complete = true;
-  r.debris_class = "low-viscous";
+  r.debris_class = material::DebrisClass::low_viscous;
   r.density_kg_m3 = 1500.0;
   r.viscosity_Pa_s = 0.1;
   r.unit_weight_kN_m3 = 14.7;
@@ -35,7 +35,7 @@ assess::RunRecord record(int format) {
   r.cell_m = 0.05;
   assess::PierFootprint pier;
   pier.label = "pier1";
-  pier.shape = "cylinder";
+  pier.shape = site::PierShape::cylinder;
   pier.width_m = pier.length_m = 0.2;
   pier.height_m = 0.2;
   pier.x_m = 1.0;

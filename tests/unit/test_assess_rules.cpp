@@ -8,6 +8,8 @@
 #include "pierflow/assess/rules.hpp"
 
 using namespace pierflow::assess;
+namespace pm = pierflow::material;
+namespace ps = pierflow::site;
 
 namespace {
 
@@ -15,11 +17,11 @@ namespace {
 // always apply to a flow that reaches the pier fire.
 RuleInputs base() {
   RuleInputs in;
-  in.debris_class = "low-viscous";
+  in.debris_class = pm::DebrisClass::low_viscous;
   in.reached = true;
   in.froude = 2.0;
   in.reynolds = 1000.0;
-  in.regime = "laminar";
+  in.regime = FlowRegime::laminar;
   in.flow_depth_m = 1.0;
   in.approach_velocity_m_s = 5.0;
   in.peak_N = 1e6;
@@ -28,7 +30,7 @@ RuleInputs base() {
   in.deposit_at_pier_m = 0.5;
   in.pier_width_m = 1.5;
   in.pier_length_m = 1.5;
-  in.pier_shape = "cylinder";
+  in.pier_shape = ps::PierShape::cylinder;
   in.scour_depth_m = 3.0;
   return in;
 }
@@ -69,8 +71,8 @@ TEST(Rules, EveryRuleHasAnIdSourceAndThreshold) {
 
 TEST(Rules, BlockageViscous) {
   RuleInputs on = base(), off = base();
-  on.debris_class = "viscous";
-  off.debris_class = "sub-viscous";
+  on.debris_class = pm::DebrisClass::viscous;
+  off.debris_class = pm::DebrisClass::sub_viscous;
   expect_toggles("blockage-viscous", on, off);
 }
 
@@ -110,7 +112,7 @@ TEST(Rules, BlockageLevels) {
   EXPECT_EQ(apply_rules(in).blockage, "low");
   in.froude = 0.5;
   EXPECT_EQ(apply_rules(in).blockage, "medium");
-  in.debris_class = "viscous";
+  in.debris_class = pm::DebrisClass::viscous;
   EXPECT_EQ(apply_rules(in).blockage, "medium");
   in.deposit_at_pier_m = 1.5;
   EXPECT_EQ(apply_rules(in).blockage, "high");
@@ -133,15 +135,15 @@ TEST(Rules, Clearance) {
 
 TEST(Rules, FoundationScourStrengthen) {
   RuleInputs on = base();
-  on.regime = "turbulent";
+  on.regime = FlowRegime::turbulent;
   on.wake_formed = true;
   on.wake_closes_at_s = 3.0;
   for (int k = 0; k < 4; ++k) {
     RuleInputs off = on;
     if (k == 0) off.wake_closes_at_s.reset();  // the wake never closes
-    if (k == 1) off.regime = "laminar";
+    if (k == 1) off.regime = FlowRegime::laminar;
     if (k == 2) off.froude = 0.9;
-    if (k == 3) off.debris_class = "sub-viscous";
+    if (k == 3) off.debris_class = pm::DebrisClass::sub_viscous;
     expect_toggles("foundation-scour-strengthen", on, off);
   }
 }
@@ -183,8 +185,8 @@ TEST(Rules, FoundationScourUnknown) {
 
 TEST(Rules, ProtectionNose) {
   RuleInputs rect = base(), skew = base(), aligned = base();
-  rect.pier_shape = "rectangle";
-  skew.pier_shape = aligned.pier_shape = "round-ended";
+  rect.pier_shape = ps::PierShape::rectangle;
+  skew.pier_shape = aligned.pier_shape = ps::PierShape::round_ended;
   skew.pier_orientation_deg = 6.0;
   aligned.pier_orientation_deg = 180.0;  // pointing the other way is still aligned
   expect_toggles("protection-nose", rect, aligned);

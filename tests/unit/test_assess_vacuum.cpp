@@ -37,7 +37,7 @@ report::PlanGrid grid_with_wake(double length, double half_width) {
 PierFootprint cylinder() {
   PierFootprint p;
   p.label = "pier1";
-  p.shape = "cylinder";
+  p.shape = site::PierShape::cylinder;
   p.width_m = p.length_m = 0.3;
   p.x_m = 1.0;
   p.y_m = 0.0;

@@ -23,6 +23,7 @@
 #include "pierflow/assess/rules.hpp"
 #include "pierflow/assess/signal.hpp"
 #include "pierflow/assess/vacuum_zone.hpp"
+#include "pierflow/material/material.hpp"
 #include "pierflow/report/grid.hpp"
 
 namespace pierflow::assess {
@@ -55,7 +56,7 @@ struct RunRecord {
   std::string site_name, scene_type, resolution;
   bool complete = false;
   std::string stopped;  // how an incomplete run ended
-  std::string debris_class;
+  material::DebrisClass debris_class = material::DebrisClass::low_viscous;
   double density_kg_m3 = 0.0, viscosity_Pa_s = 0.0, unit_weight_kN_m3 = 0.0;
   bool extrapolated = false;
   std::string extrapolation_reason;
@@ -113,7 +114,7 @@ struct CrossCheck {
 
 struct Regime {
   double reynolds = 0.0, froude = 0.0, eta_Pa_s = 0.0;
-  std::string verdict;  // laminar | transitional | turbulent
+  FlowRegime verdict = FlowRegime::none;
   std::string note;     // plain words when the laminar Bingham model is out of range
 };
 

@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "pierflow/site/site.hpp"
+
 namespace pierflow::assess {
 
 struct PierFootprint {
   std::string label;      // "pier1", the column prefix of series.csv
-  std::string shape;      // cylinder | rectangle | round-ended
+  site::PierShape shape = site::PierShape::cylinder;
   double width_m = 0.0;   // across the long axis (the diameter of a cylinder)
   double length_m = 0.0;  // along the long axis, >= width_m
   double height_m = 0.0;

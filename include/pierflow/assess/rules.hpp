@@ -2,6 +2,7 @@
 // Risks and recommendations as data (docs/assessment.md §6): one table of rules, each with its
 // topic, the condition that triggers it, what it says, which figure triggered it and where its
 // threshold comes from. docs/assessment.md mirrors the table.
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -9,18 +10,28 @@
 #include <vector>
 
 #include "pierflow/assess/empirical.hpp"
+#include "pierflow/material/material.hpp"
+#include "pierflow/site/site.hpp"
 
 namespace pierflow::assess {
 
+// The flow regime at the pier by its Reynolds number (docs/theory.md eq. 24); `none` where no
+// flow or no flow depth was measured there, so that the Reynolds number is not known.
+enum class FlowRegime { none, laminar, transitional, turbulent };
+// Spelling of each regime in summary.json and the reports, indexed by the enum value.
+inline constexpr std::array<std::string_view, 4> kFlowRegimeNames = {"none", "laminar",
+                                                                     "transitional", "turbulent"};
+std::string_view to_string(FlowRegime regime);
+
 // The figures the rules look at (SI units), gathered from the assessment of the governing pier.
 struct RuleInputs {
-  std::string debris_class;  // low-viscous | sub-viscous | viscous
-  bool reached = false;      // the flow reached the pier
+  material::DebrisClass debris_class = material::DebrisClass::low_viscous;
+  bool reached = false;  // the flow reached the pier
   // Fr at the pier; none when no flow depth was measured upstream of it (the rules that need it
   // are then not applied)
   std::optional<double> froude;
   double reynolds = 0.0;
-  std::string regime;  // laminar | transitional | turbulent
+  FlowRegime regime = FlowRegime::none;
   double flow_depth_m = 0.0;
   double approach_velocity_m_s = 0.0;
   double peak_N = 0.0;  // filtered, on `load_on`
@@ -33,7 +44,7 @@ struct RuleInputs {
   std::optional<double> wake_closes_at_s;
   double pier_width_m = 0.0;   // normal to the flow
   double pier_length_m = 0.0;  // along its long axis
-  std::string pier_shape;      // cylinder | rectangle | round-ended
+  site::PierShape pier_shape = site::PierShape::cylinder;
   double pier_orientation_deg = 0.0;
   double scour_depth_m = 0.0;             // HEC-18 local scour estimate
   double scour_width_m = 0.0;             // the pier width a of that estimate (its short side)
