@@ -99,8 +99,13 @@ TEST(Study, TwoRungLadderOfTheTinyTank) {
   // the group names the cap in full (the shortest text that reads back to it)
   char full[32];
   const std::to_chars_result end = std::to_chars(full, full + sizeof full, cap);
+  // then the implicit solve's tolerance, empty for a rung that took the explicit viscous step
+  const nlohmann::json solver = report::read_json_file(out / "dx0.02" / "parameters.json")["solver"];
+  const std::string tolerance = solver["viscous_step"] == "implicit"
+                                    ? fmt_number(solver["implicit_tolerance_g"].get<double>())
+                                    : "";
   const std::string group = "\"cubic-spline, h/dx 1.3, eta_max " + std::string(full, end.ptr) +
-                            " Pa s\",cubic-spline,1.3," + fmt_number(cap) + ",";
+                            " Pa s\",cubic-spline,1.3," + fmt_number(cap) + "," + tolerance + ",";
   EXPECT_EQ(
       rows[1].rfind(group + "0.025," + std::to_string(coarse["run"]["particles_fluid"].get<int>()) +
                         "," + std::to_string(coarse["run"]["particles_boundary"].get<int>()) + "," +
