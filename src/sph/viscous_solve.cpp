@@ -143,11 +143,8 @@ ViscousSolveResult solve_viscous(const NeighbourList& list, TaskBalance& balance
 #pragma omp single
     done = largest_of(rz.largest) <= tolerance_m_s;
     while (!done) {
-      if (result.iterations == 0) {
-        multiply(list, balance, C, s, p, q);
-      } else {
-        multiply(list, balance, C, s, p, q, z, beta);
-      }
+      // beta is 0 before the first update, where p already holds z: p = z + 0 p = z
+      multiply(list, balance, C, s, p, q, z, beta);
       reduce(
           nf, work.partial,
           [&](std::size_t i, Reduced& acc) {
