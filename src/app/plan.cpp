@@ -9,30 +9,22 @@ namespace pierflow::app {
 
 std::size_t solver_bytes_per_particle(const sph::ParticleStore& P) {
   std::size_t bytes = 0;
-  for (const sph::Field<double>* v :
-       {&P.x,      &P.y,   &P.z,        &P.vx, &P.vy, &P.vz, &P.vhx,   &P.vhy,
-        &P.vhz,    &P.rho, &P.rho_half, &P.nx, &P.ny, &P.nz, &P.depth, &P.p,
-        &P.p_rho2, &P.vol, &P.eta,      &P.ax, &P.ay, &P.az, &P.drho}) {
-    if (!v->empty()) bytes += sizeof(double);
-  }
-  bytes += sizeof(sph::Kind) + sizeof(std::uint16_t) + sizeof(std::uint32_t);
+  auto add = [&](const auto& v) {
+    if (!v.empty()) bytes += sizeof(v[0]);
+  };
+  P.for_each_persistent(add);
+  P.for_each_derived(add);
   return bytes + 2 * sizeof(std::uint32_t) + sizeof(double) + sizeof(float);
 }
 
 std::string scheme_key(const sph::SolverSettings& s) {
   const sph::EffectSet e = sph::EffectSet::from(s);
   std::string key;
-  auto add = [&](bool on, const char* name) {
-    if (!on) return;
+  for (const sph::EffectName& n : sph::kEffectNames) {
+    if (!(e.*n.flag)) continue;
     if (!key.empty()) key += '+';
-    key += name;
-  };
-  add(e.viscous_stress, "viscous");
-  add(e.yield_stress, "yield");
-  add(e.artificial_viscosity, "artificial-viscosity");
-  add(e.repulsion, "repulsion");
-  add(e.turbulence_closure, "closure");
-  add(e.implicit_viscosity, "implicit-viscosity");
+    key += n.key;
+  }
   if (key.empty()) key = "inviscid";
   return fmt::format("{}, {}, h/dx {:g}", key, sph::to_string(s.kernel), s.h_over_dx);
 }

@@ -143,47 +143,47 @@ std::string artificial_viscosity_reason(const sph::SolverSettings& s, const Requ
 std::vector<EffectDecision> decide_effects(const sph::SolverSettings& s,
                                            const detail::Layout& layout, const Requests& asked,
                                            const RegimeEstimate& regime) {
+  // what the solver will run (sph::EffectSet); the scene adds the reasons
+  const sph::EffectSet e = sph::EffectSet::from(s);
   std::vector<EffectDecision> out;
-  out.push_back(
-      {"viscous_stress",
-       s.eta_b_Pa_s > 0.0 || s.friction > 0.0 || s.cohesion_Pa > 0.0 || s.smagorinsky_cs > 0.0,
-       fmt::format("Bingham viscosity eta_b = {:g} Pa s of the material (docs/theory.md "
-                   "eq. 1), no-slip walls (Morris et al. 1997)",
-                   s.eta_b_Pa_s)});
-  const bool yield = s.friction > 0.0 || s.cohesion_Pa > 0.0;
-  out.push_back(
-      {"yield_stress", yield,
-       yield ? fmt::format("Drucker-Prager yield stress tau_y = c + mu max(p, 0) with mu = {:g}, "
+  auto decide = [&](bool sph::EffectSet::*flag, std::string reason) {
+    out.push_back({std::string(sph::effect_name(flag)), e.*flag, std::move(reason)});
+  };
+  decide(&sph::EffectSet::viscous_stress,
+         fmt::format("Bingham viscosity eta_b = {:g} Pa s of the material (docs/theory.md "
+                     "eq. 1), no-slip walls (Morris et al. 1997)",
+                     s.eta_b_Pa_s));
+  decide(&sph::EffectSet::yield_stress,
+         e.yield_stress
+             ? fmt::format("Drucker-Prager yield stress tau_y = c + mu max(p, 0) with mu = {:g}, "
                            "c = {:g} Pa (docs/theory.md eq. 6); Papanastasiou m = {:g} s, cap "
                            "eta_max = {:g} Pa s",
                            s.friction, s.cohesion_Pa, s.papanastasiou_m_s, s.eta_max_Pa_s)
              : std::string("the material has neither friction nor cohesion: the flow is "
-                           "Newtonian with eta_b")});
-  const bool implicit = s.viscous_scheme == sph::ViscousScheme::backward_euler;
-  out.push_back(
-      {"implicit_viscosity", implicit,
-       implicit
-           ? fmt::format(
-                 "backward Euler viscous step (docs/theory.md §4): {}; conjugate gradients to a "
-                 "momentum residual of {:g} g; no viscous step limit",
-                 yield ? fmt::format("the yield stress holds a plug with the cap eta_max = {:g} "
+                           "Newtonian with eta_b"));
+  decide(&sph::EffectSet::implicit_viscosity,
+         e.implicit_viscosity
+             ? fmt::format(
+                   "backward Euler viscous step (docs/theory.md §4): {}; conjugate gradients to "
+                   "a momentum residual of {:g} g; no viscous step limit",
+                   e.yield_stress
+                       ? fmt::format("the yield stress holds a plug with the cap eta_max = {:g} "
                                      "Pa s, whose explicit step would be {:.3g} times the "
                                      "acoustic one",
                                      s.eta_max_Pa_s, matched_viscosity_Pa_s(s) / s.eta_max_Pa_s)
                        : fmt::format("eta_b = {:g} Pa s would make the explicit step shorter "
                                      "than the acoustic one",
                                      s.eta_b_Pa_s),
-                 s.implicit_tolerance)
-           : std::string("explicit viscous step: the viscosity eta_b leaves the acoustic step "
-                         "the shortest")});
-  out.push_back({"boundary_repulsion", true,
-                 fmt::format("eq. 19 on {} (groups {}), where fast sparse fluid meets the floor "
-                             "(docs/theory.md §3): D_r = {:.4g} m/s^2, l0 = dx = {:g} m",
-                             layout.floor_description, group_list(layout.floor_groups),
-                             s.repulsion_D_m_s2, s.repulsion_l0_m)});
-  out.push_back({"artificial_viscosity", s.artificial_viscosity_alpha > 0.0,
-                 artificial_viscosity_reason(s, asked)});
-  out.push_back({"turbulence_closure", s.smagorinsky_cs > 0.0, closure_reason(s, regime, asked)});
+                   s.implicit_tolerance)
+             : std::string("explicit viscous step: the viscosity eta_b leaves the acoustic step "
+                           "the shortest"));
+  decide(&sph::EffectSet::repulsion,
+         fmt::format("eq. 19 on {} (groups {}), where fast sparse fluid meets the floor "
+                     "(docs/theory.md §3): D_r = {:.4g} m/s^2, l0 = dx = {:g} m",
+                     layout.floor_description, group_list(layout.floor_groups),
+                     s.repulsion_D_m_s2, s.repulsion_l0_m));
+  decide(&sph::EffectSet::artificial_viscosity, artificial_viscosity_reason(s, asked));
+  decide(&sph::EffectSet::turbulence_closure, closure_reason(s, regime, asked));
   const std::size_t n = layout.piers.size();
   out.push_back({"pier_probes", n > 0,
                  n > 0 ? fmt::format("{} pier{}: force (eq. 22) and impact velocity (eq. 23) at "

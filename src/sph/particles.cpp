@@ -63,12 +63,9 @@ void ParticleSet::append(double px, double py, double pz, Kind k, std::uint16_t 
 }
 
 void ParticleStore::resize(std::size_t n) {
-  for (auto* v : {&x,  &y,  &z,     &vx, &vy,     &vz,  &vhx, &vhy, &vhz, &rho, &rho_half, &nx,
-                  &ny, &nz, &depth, &p,  &p_rho2, &vol, &eta, &ax,  &ay,  &az,  &drho})
-    v->assign(n, 0.0);
-  kind.assign(n, Kind::fluid);
-  group.assign(n, 0);
-  id.assign(n, 0);
+  auto assign = [n](auto& v) { v.assign(n, {}); };  // 0, Kind::fluid
+  for_each_persistent(assign);
+  for_each_derived(assign);
 }
 
 namespace {
@@ -77,6 +74,7 @@ void apply(Field<T>& v, std::span<const std::uint32_t> order, std::size_t first,
            Field<double>& scratch) {
   scratch.resize(order.size());
   T* base = v.data() + first;
+  // kind, group and id fit exactly in a double, so the same scratch serves every field
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = static_cast<double>(base[order[k]]);
   for (std::size_t k = 0; k < order.size(); ++k) base[k] = static_cast<T>(scratch[k]);
 }
@@ -84,23 +82,12 @@ void apply(Field<T>& v, std::span<const std::uint32_t> order, std::size_t first,
 
 void ParticleStore::permute(std::span<const std::uint32_t> order, std::size_t first,
                             Field<double>& scratch) {
-  for (auto* v :
-       {&x, &y, &z, &vx, &vy, &vz, &vhx, &vhy, &vhz, &rho, &rho_half, &nx, &ny, &nz, &depth})
-    apply(*v, order, first, scratch);
-  // kind, group and id fit exactly in a double, so the same scratch serves them.
-  apply(kind, order, first, scratch);
-  apply(group, order, first, scratch);
-  apply(id, order, first, scratch);
+  for_each_persistent([&](auto& v) { apply(v, order, first, scratch); });
 }
 
 void ParticleStore::swap_particles(std::size_t a, std::size_t b) {
-  for (auto* v :
-       {&x, &y, &z, &vx, &vy, &vz, &vhx, &vhy, &vhz, &rho, &rho_half, &nx, &ny, &nz, &depth})
-    std::swap((*v)[a], (*v)[b]);
+  for_each_persistent([&](auto& v) { std::swap(v[a], v[b]); });
   std::swap(eta[a], eta[b]);  // derived, but snapshots taken after the step show it
-  std::swap(kind[a], kind[b]);
-  std::swap(group[a], group[b]);
-  std::swap(id[a], id[b]);
 }
 
 }  // namespace pierflow::sph

@@ -162,17 +162,6 @@ void read_raw(std::istream& in, T* data, std::size_t count) {
   if (!in) throw std::runtime_error("checkpoint is truncated");
 }
 
-// The persistent fields, in one fixed order for saving and loading.
-template <class Store, class F>
-void for_each_persistent(Store& P, F&& f) {
-  for (auto* v : {&P.x, &P.y, &P.z, &P.vx, &P.vy, &P.vz, &P.vhx, &P.vhy, &P.vhz, &P.rho,
-                  &P.rho_half, &P.nx, &P.ny, &P.nz, &P.depth})
-    f(*v);
-  f(P.kind);
-  f(P.group);
-  f(P.id);
-}
-
 }  // namespace
 
 void Solver::save_state(std::ostream& out) const {
@@ -184,7 +173,7 @@ void Solver::save_state(std::ostream& out) const {
   write_raw(out, scalars, 3);
   const std::int32_t limit = static_cast<std::int32_t>(dt_limit_);
   write_raw(out, &limit, 1);
-  for_each_persistent(store_, [&](const auto& v) { write_raw(out, v.data(), v.size()); });
+  store_.for_each_persistent([&](const auto& v) { write_raw(out, v.data(), v.size()); });
   // the neighbour lists' build positions, so that a resumed run rebuilds the very same lists
   const std::uint8_t rebuild = impl_->rebuild;
   write_raw(out, &rebuild, 1);
@@ -220,7 +209,7 @@ void Solver::load_state(std::istream& in) {
     throw std::runtime_error("checkpoint is corrupt");
   // Read into a copy, so that a truncated or foreign stream leaves this solver as it was.
   ParticleStore loaded = store_;
-  for_each_persistent(loaded, [&](auto& v) { read_raw(in, v.data(), v.size()); });
+  loaded.for_each_persistent([&](auto& v) { read_raw(in, v.data(), v.size()); });
   std::uint8_t rebuild;
   double max_move2;
   read_raw(in, &rebuild, 1);
@@ -265,13 +254,10 @@ std::size_t Solver::memory_bytes() const {
   auto add = [&](const auto& v) { bytes += v.capacity() * sizeof(v[0]); };
   const ParticleStore& P = store_;
   const Impl& im = *impl_;
-  for (const Field<double>* v :
-       {&P.x,        &P.y,  &P.z,    &P.vx,  &P.vy,    &P.vz,  &P.vhx,      &P.vhy, &P.vhz, &P.rho,
-        &P.rho_half, &P.nx, &P.ny,   &P.nz,  &P.depth, &P.p,   &P.p_rho2,   &P.vol, &P.eta, &P.ax,
-        &P.ay,       &P.az, &P.drho, &im.xb, &im.yb,   &im.zb, &im.scratch, &im.acc})
-    add(*v);
-  add(P.kind), add(P.group), add(P.id), add(im.repels), add(im.wall_cells), add(im.wet_cells),
-      add(im.live_walls);
+  P.for_each_persistent(add);
+  P.for_each_derived(add);
+  for (const Field<double>* v : {&im.xb, &im.yb, &im.zb, &im.scratch, &im.acc}) add(*v);
+  add(im.repels), add(im.wall_cells), add(im.wet_cells), add(im.live_walls);
   // the implicit viscous step: its matrix, right-hand side, solution and scratch
   const ViscousMatrix& C = im.viscous_matrix;
   add(C.col), add(C.coef), add(C.count), add(C.diag);

@@ -2,6 +2,7 @@
 // Checks every scene must pass (docs/scenes.md): spacing, normals, depths, piers clear of fluid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -97,19 +98,12 @@ inline void expect_scene_invariants(
   EXPECT_NEAR(scene.settings.c0_m_s, 10.0 * scene.expected_max_speed_m_s, 1e-12);
   // The reported decisions are the ones the solver will make from the settings.
   const sph::EffectSet fx = sph::EffectSet::from(scene.settings);
+  EXPECT_EQ(scene.effects.size(), sph::kEffectNames.size() + 1) << "every effect and the probes";
   for (const EffectDecision& e : scene.effects) {
-    if (e.name == "yield_stress") {
-      EXPECT_EQ(e.on, fx.yield_stress);
-    } else if (e.name == "viscous_stress") {
-      EXPECT_EQ(e.on, fx.viscous_stress);
-    } else if (e.name == "artificial_viscosity") {
-      EXPECT_EQ(e.on, fx.artificial_viscosity);
-    } else if (e.name == "boundary_repulsion") {
-      EXPECT_EQ(e.on, fx.repulsion);
-    } else if (e.name == "turbulence_closure") {
-      EXPECT_EQ(e.on, fx.turbulence_closure);
-    } else if (e.name == "implicit_viscosity") {
-      EXPECT_EQ(e.on, fx.implicit_viscosity);
+    const auto named = std::find_if(sph::kEffectNames.begin(), sph::kEffectNames.end(),
+                                    [&](const sph::EffectName& n) { return n.name == e.name; });
+    if (named != sph::kEffectNames.end()) {
+      EXPECT_EQ(e.on, fx.*(named->flag)) << e.name;
     } else if (e.name == "pier_probes") {
       EXPECT_EQ(e.on, !scene.piers.empty());
     } else {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <numeric>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include "pierflow/sph/particles.hpp"
@@ -16,9 +17,13 @@ using pierflow::sph::Field;
 using pierflow::sph::ParticleStore;
 
 std::vector<const Field<double>*> double_fields(const ParticleStore& P) {
-  return {&P.x,      &P.y,   &P.z,        &P.vx, &P.vy, &P.vz, &P.vhx,   &P.vhy,
-          &P.vhz,    &P.rho, &P.rho_half, &P.nx, &P.ny, &P.nz, &P.depth, &P.p,
-          &P.p_rho2, &P.vol, &P.eta,      &P.ax, &P.ay, &P.az, &P.drho};
+  std::vector<const Field<double>*> out;
+  auto collect = [&](const auto& v) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Field<double>>) out.push_back(&v);
+  };
+  P.for_each_persistent(collect);
+  P.for_each_derived(collect);
+  return out;
 }
 
 std::uintptr_t page_offset(const void* p) {
@@ -63,6 +68,44 @@ TEST(ParticleStore, CopiesMovesAndPermutesLikePlainArrays) {
   for (int k = 0; k < 20000; ++k) moved.x.push_back(-1.0);
   EXPECT_EQ(moved.x[4999], P.x[4000]);
   EXPECT_EQ(moved.x.back(), -1.0);
+}
+
+// The field lists drive resizing, re-ordering and exchanging: every field they name follows.
+TEST(ParticleStore, EveryListedFieldIsResizedPermutedAndSwapped) {
+  ParticleStore P;
+  P.resize(4);
+  int persistent = 0, derived = 0;
+  P.for_each_persistent([&](const auto& v) {
+    ++persistent;
+    EXPECT_EQ(v.size(), 4u);
+  });
+  P.for_each_derived([&](const auto& v) {
+    ++derived;
+    EXPECT_EQ(v.size(), 4u);
+  });
+  EXPECT_EQ(persistent, 18);  // 15 doubles, kind, group, id
+  EXPECT_EQ(derived, 8);
+  // each persistent field holds its own values 0..3 shifted by its number; kind is 0 or 1
+  int k = 0;
+  P.for_each_persistent([&](auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    for (std::size_t i = 0; i < 4; ++i) v[i] = static_cast<T>(k == 15 ? i % 2 : k + i);
+    ++k;
+  });
+  Field<double> scratch;
+  const std::vector<std::uint32_t> order = {3, 2, 1, 0};
+  P.permute(order, 0, scratch);
+  P.swap_particles(0, 1);  // now 2, 3, 1, 0 of the original
+  const std::size_t expected[4] = {2, 3, 1, 0};
+  k = 0;
+  P.for_each_persistent([&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const std::size_t o = expected[i];
+      EXPECT_EQ(v[i], static_cast<T>(k == 15 ? o % 2 : k + o)) << "field " << k << " at " << i;
+    }
+    ++k;
+  });
 }
 
 }  // namespace

@@ -16,11 +16,10 @@
 
 namespace pierflow::scene {
 
-// One optional effect of the run and why the scene chose it.
+// One optional effect of the run and why the scene chose it: `on` is the solver's own decision
+// (sph::EffectSet::from the scene's settings).
 struct EffectDecision {
-  // viscous_stress, yield_stress, boundary_repulsion, artificial_viscosity, turbulence_closure,
-  // pier_probes
-  std::string name;
+  std::string name;  // sph::kEffectNames' name, or pier_probes
   bool on = false;
   std::string reason;
 };

@@ -72,7 +72,9 @@ struct ParticleSet {
 // particles, [wall_begin, size()); the active fluid and the boundary parts are sorted by cell.
 // Persistent fields are re-ordered with the fluid particles every step (boundary particles never
 // move, so they are sorted once); per-step derived fields (pressure, viscosity, rates of change)
-// are recomputed every step.
+// are recomputed every step. The two lists of fields, for_each_persistent and for_each_derived,
+// are the only places that name them all: resizing, re-ordering, exchanging, checkpoints and
+// byte counts walk them.
 struct ParticleStore {
   // persistent
   Field<double> x, y, z;        // position at t, m
@@ -104,6 +106,40 @@ struct ParticleStore {
   void permute(std::span<const std::uint32_t> order, std::size_t first, Field<double>& scratch);
   // Exchanges particles a and b in every persistent field and in the effective viscosity.
   void swap_particles(std::size_t a, std::size_t b);
+
+  // f(field) for every persistent field, in the one order checkpoints keep them in.
+  template <class F>
+  void for_each_persistent(F&& f) {
+    persistent_of(*this, f);
+  }
+  template <class F>
+  void for_each_persistent(F&& f) const {
+    persistent_of(*this, f);
+  }
+  // f(field) for every field derived each step.
+  template <class F>
+  void for_each_derived(F&& f) {
+    derived_of(*this, f);
+  }
+  template <class F>
+  void for_each_derived(F&& f) const {
+    derived_of(*this, f);
+  }
+
+ private:
+  template <class Store, class F>
+  static void persistent_of(Store& s, F& f) {
+    for (auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.vhx, &s.vhy, &s.vhz, &s.rho,
+                    &s.rho_half, &s.nx, &s.ny, &s.nz, &s.depth})
+      f(*v);
+    f(s.kind);
+    f(s.group);
+    f(s.id);
+  }
+  template <class Store, class F>
+  static void derived_of(Store& s, F& f) {
+    for (auto* v : {&s.p, &s.p_rho2, &s.vol, &s.eta, &s.ax, &s.ay, &s.az, &s.drho}) f(*v);
+  }
 };
 
 }  // namespace pierflow::sph

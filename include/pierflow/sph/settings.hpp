@@ -3,6 +3,7 @@
 // once by the solver from these; nothing here knows of sites or YAML.
 #include <array>
 #include <cstdint>
+#include <string_view>
 
 #include "pierflow/sph/cell_grid.hpp"
 #include "pierflow/sph/kernels.hpp"
@@ -76,7 +77,9 @@ struct SolverSettings {
   double min_dt_ratio = 1e-3;          // stop when the step falls below this share of dt_estimate()
 };
 
-// The optional physics a run needs, decided once from the settings (and reported by scenes).
+// The optional physics a run needs, decided once from the settings: the step is compiled for
+// each combination (docs/theory.md §5), and the scene reports the same decisions with their
+// reasons.
 struct EffectSet {
   bool viscous_stress = false;        // viscous pair term (eta_b > 0 or a yield stress)
   bool yield_stress = false;          // Bingham / Drucker–Prager yield (c > 0 or mu > 0)
@@ -88,5 +91,28 @@ struct EffectSet {
   static EffectSet from(const SolverSettings& s);
   bool operator==(const EffectSet&) const = default;
 };
+
+// Each effect's names: `name` in the run's effect report (scene::EffectDecision), `key` in
+// the scheme keys of throughput calibrations (docs/accuracy.md). The one list of the effects.
+struct EffectName {
+  bool EffectSet::*flag;
+  std::string_view name;
+  std::string_view key;
+};
+inline constexpr std::array<EffectName, 6> kEffectNames{{
+    {&EffectSet::viscous_stress, "viscous_stress", "viscous"},
+    {&EffectSet::yield_stress, "yield_stress", "yield"},
+    {&EffectSet::artificial_viscosity, "artificial_viscosity", "artificial-viscosity"},
+    {&EffectSet::repulsion, "boundary_repulsion", "repulsion"},
+    {&EffectSet::turbulence_closure, "turbulence_closure", "closure"},
+    {&EffectSet::implicit_viscosity, "implicit_viscosity", "implicit-viscosity"},
+}};
+
+// The report name of an effect (kEffectNames).
+constexpr std::string_view effect_name(bool EffectSet::*flag) {
+  for (const EffectName& e : kEffectNames)
+    if (e.flag == flag) return e.name;
+  return {};
+}
 
 }  // namespace pierflow::sph
