@@ -408,10 +408,13 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
                                fmt::join(site::kTurbulenceClosureNames, ", ")));
 }
 
-PreparedRun prepare_run(const RunRequest& request) {
+namespace {
+
+// prepare_run(), reading a site file without a `piers` section as `absent` says (site.hpp).
+PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
   PreparedRun run;
   run.request = request;
-  run.site = site::load_site(request.site_file);
+  run.site = site::load_site(request.site_file, absent);
   run.site_text = report::read_file(request.site_file);
   apply_overrides(request, run.site.simulation);
   check_spacing_override(request, run.site);
@@ -424,6 +427,12 @@ PreparedRun prepare_run(const RunRequest& request) {
   run.resolution_label = resolution_label(run.site.simulation);
   run.run_dir = request.out_dir ? *request.out_dir : fs::path("runs") / run_dir_name(run.site);
   return run;
+}
+
+}  // namespace
+
+PreparedRun prepare_run(const RunRequest& request) {
+  return prepare(request, site::AbsentPiers::rejected);
 }
 
 std::string default_run_dir_name(const RunRequest& request) {
@@ -466,7 +475,8 @@ PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides)
   request.site_file = run_dir / "site.yaml";
   if (overrides.threads > 0) request.threads = overrides.threads;
   request.checkpoint_interval_min = overrides.checkpoint_interval_min;
-  PreparedRun run = prepare_run(request);
+  // the run's own copy of its site, read as the pierflow that began the run read it
+  PreparedRun run = prepare(request, site::AbsentPiers::earlier_default);
   if (checkpoint->sampler) {
     // A series begun by an older pierflow has other columns: it cannot be continued.
     const fs::path file = fs::exists(run_dir / "series.csv.partial")

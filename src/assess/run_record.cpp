@@ -127,7 +127,8 @@ RunRecord load_run(const fs::path& dir) {
   // Bridge data from the site file as the run read it.
   const fs::path site_file = dir / "site.yaml";
   try {
-    const site::Site s = site::parse_site(report::read_file(site_file), site_file.string());
+    const site::Site s = site::parse_site(report::read_file(site_file), site_file.string(),
+                                          site::AbsentPiers::earlier_default);
     r.deck_clearance_m = s.bridge.deck_clearance_m;
     r.opening_width_m = s.bridge.opening_width_m;
     r.foundation_depth_m = s.bridge.foundation_depth_m;

@@ -81,7 +81,7 @@ std::vector<KeySpec> build_table() {
       section("site", KeyKind::section, required),
       section("debris", KeyKind::section, required),
       section("scene", KeyKind::section, required),
-      section("piers", KeyKind::list, "one study pier (flume); none (tank)"),
+      section("piers", KeyKind::list, required),
       section("bridge", KeyKind::section, "empty"),
       section("simulation", KeyKind::section, "all defaults"),
 

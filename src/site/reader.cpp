@@ -150,7 +150,7 @@ const KeySpec& MapReader::spec(std::string_view key) const {
   return *s;
 }
 
-void MapReader::missing(std::string_view key, std::string_view for_what) {
+void MapReader::missing(std::string_view key, std::string_view for_what, std::string_view hint) {
   const KeySpec& s = spec(key);
   // A misspelling of the key is reported by finish() with the key's name; say it once.
   for (const Entry& e : entries_) {
@@ -159,11 +159,13 @@ void MapReader::missing(std::string_view key, std::string_view for_what) {
       return;
     }
   }
-  const std::string_view what = s.kind == KeyKind::section ? "section" : "key";
-  diagnostics_.error(where_, path_of(key),
-                     for_what.empty()
-                         ? fmt::format("required {} is missing", what)
-                         : fmt::format("required {} is missing for {}", what, for_what));
+  const std::string_view what =
+      s.kind == KeyKind::section || s.kind == KeyKind::list ? "section" : "key";
+  std::string message = for_what.empty()
+                            ? fmt::format("required {} is missing", what)
+                            : fmt::format("required {} is missing for {}", what, for_what);
+  if (!hint.empty()) message += fmt::format("; {}", hint);
+  diagnostics_.error(where_, path_of(key), std::move(message));
 }
 
 std::optional<std::string> MapReader::scalar(Entry& entry, std::string_view expected) {

@@ -63,8 +63,8 @@ class MapReader {
   // Position of `key` itself, or `where` (see the constructor) when it is absent.
   YAML::Mark key_mark(std::string_view key) const;
   // Reports the required `key` as missing, unless a misspelling of it is present (finish()
-  // reports that one with the key's name).
-  void missing(std::string_view key, std::string_view for_what = {});
+  // reports that one with the key's name). `hint`, when given, follows the message after "; ".
+  void missing(std::string_view key, std::string_view for_what = {}, std::string_view hint = {});
 
   // Reports every key that was not read: a key of this section that belongs to another scene
   // type or pier shape ("does not apply to `context_label`"), or an unknown one with the nearest

@@ -202,11 +202,18 @@ Pier read_pier(MapReader& r, Diagnostics& diagnostics, std::optional<SceneType> 
 }
 
 void read_piers(MapReader& root, Diagnostics& diagnostics, std::optional<SceneType> scene_type,
-                Site& site) {
+                AbsentPiers absent, Site& site) {
   const std::optional<YAML::Node> list = root.node("piers");
   if (!list) {
-    // No piers key: the study's pier in a flume, none in a tank.
-    if (scene_type != SceneType::tank) site.piers = {Pier{}};
+    if (absent == AbsentPiers::earlier_default) {
+      // a run directory's copy read as the pierflow that wrote it read it (site.hpp)
+      if (scene_type != SceneType::tank) site.piers = {Pier{}};
+      return;
+    }
+    // A site names its piers: an absent list is an omission, not the study's pier.
+    root.missing("piers", {},
+                 "list the site's piers (docs/site-format.md), or write `piers: []` for a scene "
+                 "without one");
     return;
   }
   if (list->IsNull()) return;
@@ -269,7 +276,7 @@ void read_simulation(MapReader& r, Site& site, Diagnostics& diagnostics) {
 
 }  // namespace
 
-Site read_site(const YAML::Node& root, Diagnostics& diagnostics) {
+Site read_site(const YAML::Node& root, Diagnostics& diagnostics, AbsentPiers absent) {
   Site site;
   MapReader top(diagnostics, root, "", "", YAML::Mark());
   if (auto r = open_section(top, diagnostics, "site", true)) read_site_info(*r, site, diagnostics);
@@ -278,7 +285,7 @@ Site read_site(const YAML::Node& root, Diagnostics& diagnostics) {
   if (auto r = open_section(top, diagnostics, "scene", true)) {
     scene_type = read_scene(*r, site, diagnostics);
   }
-  read_piers(top, diagnostics, scene_type, site);
+  read_piers(top, diagnostics, scene_type, absent, site);
   if (auto r = open_section(top, diagnostics, "bridge", false)) read_bridge(*r, site);
   if (auto r = open_section(top, diagnostics, "simulation", false)) {
     read_simulation(*r, site, diagnostics);

@@ -154,7 +154,7 @@ std::optional<YAML::Mark> second_document(std::string_view text) {
 
 }  // namespace
 
-Site parse_site(std::string_view yaml_text, std::string_view file_name) {
+Site parse_site(std::string_view yaml_text, std::string_view file_name, AbsentPiers absent) {
   detail::Diagnostics diagnostics{std::string(file_name)};
   YAML::Node root;
   try {
@@ -178,19 +178,20 @@ Site parse_site(std::string_view yaml_text, std::string_view file_name) {
   }
   if (!root.IsMap()) {
     diagnostics.error(YAML::Mark(), "",
-                      root.IsNull() ? std::string("the file holds no site; a site file is a "
-                                                  "mapping with the sections site, debris, scene")
-                                    : fmt::format("a site file is a mapping of sections (site, "
-                                                  "debris, scene, ...), found {}",
-                                                  detail::describe(root)));
+                      root.IsNull()
+                          ? std::string("the file holds no site; a site file is a "
+                                        "mapping with the sections site, debris, scene, piers")
+                          : fmt::format("a site file is a mapping of sections (site, "
+                                        "debris, scene, ...), found {}",
+                                        detail::describe(root)));
     throw SiteError(diagnostics.take());
   }
-  const Site site = detail::read_site(root, diagnostics);
+  const Site site = detail::read_site(root, diagnostics, absent);
   if (!diagnostics.empty()) throw SiteError(diagnostics.take());
   return site;
 }
 
-Site load_site(const std::filesystem::path& file) {
+Site load_site(const std::filesystem::path& file, AbsentPiers absent) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw SiteError({{file.string(), 0, 0, "",
@@ -200,7 +201,7 @@ Site load_site(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) throw SiteError({{file.string(), 0, 0, "", "cannot read the file"}});
-  return parse_site(text.str(), file.string());
+  return parse_site(text.str(), file.string(), absent);
 }
 
 }  // namespace pierflow::site

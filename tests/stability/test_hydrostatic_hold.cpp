@@ -30,7 +30,7 @@ TEST_P(StabilityHold, LongHydrostaticHoldDoesNotCreep) {
   const std::string yaml = std::string("site: {name: hold}\ndebris: ") + GetParam().debris +
                            "\nscene: {type: tank, tank_length_m: 0.6, tank_width_m: 0.2, "
                            "tank_height_m: 0.3, column_length_m: 0.2, column_height_m: 0.2}\n"
-                           "simulation: {dx_m: 0.02, duration_s: 1}\n";
+                           "piers: []\nsimulation: {dx_m: 0.02, duration_s: 1}\n";
   const site::Site site = site::parse_site(yaml, "hold");
   sph::SolverSettings s =
       scene::build_scene(site, material::resolve_material(site.debris)).settings;

@@ -178,7 +178,7 @@ TEST(TankScene, NearInviscidNewtonianMaterialGetsNoiseDamping) {
     const std::string yaml = "site: {name: w}\ndebris: " + debris +
                              "\nscene: {type: tank, tank_length_m: 0.6, tank_width_m: 0.2, "
                              "tank_height_m: 0.3, column_length_m: 0.15, column_height_m: 0.15}\n"
-                             "simulation: {dx_m: 0.02}\n";
+                             "piers: []\nsimulation: {dx_m: 0.02}\n";
     const pierflow::site::Site site = pierflow::site::parse_site(yaml, "w.yaml");
     ps::SceneOptions options;
     options.artificial_viscosity_alpha = alpha;
@@ -219,7 +219,7 @@ TEST(TankScene, SiteKeySetsTheArtificialViscosity) {
     const std::string yaml = "site: {name: w}\ndebris: " + debris +
                              "\nscene: {type: tank, tank_length_m: 0.6, tank_width_m: 0.2, "
                              "tank_height_m: 0.3, column_length_m: 0.15, column_height_m: 0.15}\n"
-                             "simulation: {dx_m: 0.02" +
+                             "piers: []\nsimulation: {dx_m: 0.02" +
                              alpha_key + "}\n";
     const pierflow::site::Site site = pierflow::site::parse_site(yaml, "w.yaml");
     return ps::build_scene(site, pierflow::material::resolve_material(site.debris), options);

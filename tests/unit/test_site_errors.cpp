@@ -53,16 +53,16 @@ const std::vector<Case> kCases = {
       "coarse-spacing.yaml:7:9: scene.release_volume_m3: the release depth at the gate 0.2887 m "
       "spans only 1.9 particle spacings (dx_m = 0.15 m); at least 3.6 are needed, so dx_m must be "
       "at most 0.0802 m",
-      "coarse-spacing.yaml:7:9: piers[0]: the pier diameter 0.3 m spans only 2 particle spacings "
-      "(dx_m = 0.15 m); at least 3 are needed, so dx_m must be at most 0.1 m",
       "coarse-spacing.yaml:9:22: simulation.output_interval_s: must be at most duration_s (5 s), "
-      "got 6 s"}},
+      "got 6 s",
+      "coarse-spacing.yaml:10:39: piers[0]: the pier diameter 0.3 m spans only 2 particle "
+      "spacings (dx_m = 0.15 m); at least 3 are needed, so dx_m must be at most 0.1 m"}},
     {"duplicate-key.yaml",
      {"duplicate-key.yaml:6:3: debris.unit_weight_kN_m3: duplicate key `unit_weight_kN_m3` (first "
       "given at line 5)"}},
     {"empty.yaml",
      {"empty.yaml:1:1: the file holds no site; a site file is a mapping with the sections site, "
-      "debris, scene"}},
+      "debris, scene, piers"}},
     {"fluid-below-gate.yaml",
      {"fluid-below-gate.yaml:6:22: scene.fluid_elevation_m: the fluid top at z = 0.4 m is not "
       "above the trough bed at the gate (z = 0.5324 m), so the release tank would be empty"}},
@@ -98,9 +98,14 @@ const std::vector<Case> kCases = {
      {"missing-required.yaml:2:1: site.name: required key is missing",
       "missing-required.yaml:4:1: debris.class: required key is missing",
       "missing-required.yaml:6:1: scene.type: required key is missing"}},
+    {"missing-piers.yaml",
+     {"missing-piers.yaml:1:1: piers: required section is missing; list the site's piers "
+      "(docs/site-format.md), or write `piers: []` for a scene without one"}},
     {"missing-section.yaml",
      {"missing-section.yaml:1:1: debris: required section is missing",
-      "missing-section.yaml:1:1: scene: required section is missing"}},
+      "missing-section.yaml:1:1: scene: required section is missing",
+      "missing-section.yaml:1:1: piers: required section is missing; list the site's piers "
+      "(docs/site-format.md), or write `piers: []` for a scene without one"}},
     {"misspelt-key.yaml",
      {"misspelt-key.yaml:5:3: debris.unit_weight: unknown key `unit_weight` (did you mean "
       "`unit_weight_kN_m3`?)",

@@ -20,11 +20,14 @@ namespace {
 
 const std::filesystem::path kRoot = PIERFLOW_SOURCE_DIR;
 
-const char* const kMinimalFlume = R"(
+// The sections every site needs besides its piers...
+const char* const kMinimalSections = R"(
 site: {name: minimal}
 debris: {class: viscous, unit_weight_kN_m3: 20.0}
 scene: {type: flume}
 )";
+// ... and with one pier that gives no size or place, so takes the study's.
+const std::string kMinimalFlume = std::string(kMinimalSections) + "piers: [{shape: cylinder}]\n";
 
 ps::Site parse(const std::string& text) {
   return ps::parse_site(text, "test.yaml");
@@ -252,6 +255,7 @@ site: {name: tank}
 debris: {class: low-viscous, unit_weight_kN_m3: 14.0}
 scene: {type: tank, tank_length_m: 2.0, tank_width_m: 0.6, tank_height_m: 0.6,
         column_length_m: 0.5, column_height_m: 0.3}
+piers: []
 )");
   const auto& t = std::get<ps::TankScene>(site.scene);
   EXPECT_EQ(t.column_width_m, 0.6);
@@ -260,7 +264,35 @@ scene: {type: tank, tank_length_m: 2.0, tank_width_m: 0.6, tank_height_m: 0.6,
 }
 
 TEST(SiteLoad, AnEmptyPierListMeansNoPier) {
-  EXPECT_TRUE(parse(std::string(kMinimalFlume) + "piers: []\n").piers.empty());
+  EXPECT_TRUE(parse(std::string(kMinimalSections) + "piers: []\n").piers.empty());
+  EXPECT_TRUE(parse(std::string(kMinimalSections) + "piers:\n").piers.empty());
+}
+
+// A site names its piers: without the section a flume no longer gets the study's pier, nor a
+// tank silently none; the file is rejected with the loader's diagnostic.
+TEST(SiteLoad, ASiteWithoutAPierListIsRejected) {
+  const std::string tank =
+      "site: {name: tank}\ndebris: {class: low-viscous, unit_weight_kN_m3: 14.0}\n"
+      "scene: {type: tank, tank_length_m: 2.0, tank_width_m: 0.6, tank_height_m: 0.6,\n"
+      "        column_length_m: 0.5, column_height_m: 0.3}\n";
+  for (const std::string& text : {std::string(kMinimalSections), tank}) {
+    try {
+      parse(text);
+      ADD_FAILURE() << "loaded without a pier list:\n" << text;
+    } catch (const ps::SiteError& e) {
+      ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+      EXPECT_EQ(ps::to_string(e.diagnostics()[0]),
+                "test.yaml:1:1: piers: required section is missing; list the site's piers "
+                "(docs/site-format.md), or write `piers: []` for a scene without one");
+    }
+  }
+  // The copy of a run directory an earlier pierflow wrote reads as that pierflow read it.
+  const ps::Site flume =
+      ps::parse_site(kMinimalSections, "site.yaml", ps::AbsentPiers::earlier_default);
+  ASSERT_EQ(flume.piers.size(), 1u);
+  EXPECT_EQ(flume.piers[0].width_m, ps::Pier{}.width_m);
+  EXPECT_EQ(flume.piers[0].x_m, ps::Pier{}.x_m);
+  EXPECT_TRUE(ps::parse_site(tank, "site.yaml", ps::AbsentPiers::earlier_default).piers.empty());
 }
 
 TEST(SiteLoad, PresetsSetTheSpacing) {
@@ -299,6 +331,7 @@ TEST(SiteLoad, ReleaseVolumeAndFluidElevationAgree) {
 site: {name: elevation}
 debris: {class: viscous, unit_weight_kN_m3: 20.0}
 scene: {type: flume, fluid_elevation_m: 0.8}
+piers: []
 )");
   const auto& f = std::get<ps::FlumeScene>(site.scene);
   EXPECT_EQ(f.release_given, ps::ReleaseGiven::elevation);
@@ -329,7 +362,7 @@ TEST(SiteLoad, EnumNamesRoundTrip) {
 TEST(SiteLoad, PiersCloseTogetherButApartAreAccepted) {
   // Two long rectangles 0.02 m apart: their circumscribed circles overlap, their footprints do
   // not. Flush against the side wall is allowed too.
-  const ps::Site site = parse(std::string(kMinimalFlume) + R"(
+  const ps::Site site = parse(std::string(kMinimalSections) + R"(
 piers:
   - {shape: rectangle, width_m: 0.1, length_m: 0.6, x_m: 1.0, y_m: 0.0}
   - {shape: rectangle, width_m: 0.1, length_m: 0.6, x_m: 1.0, y_m: 0.12}

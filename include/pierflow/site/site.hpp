@@ -163,9 +163,16 @@ struct Site {
   }
 };
 
+// How a file without a `piers` section reads. A site file must name its piers (`piers: []` for
+// none): without the section it is rejected. The copy `site.yaml` of a run directory that an
+// earlier pierflow wrote may lack it; that pierflow read it as the study's pier in a flume and
+// none in a tank, and `earlier_default` reads it so again (to assess or resume such a run).
+enum class AbsentPiers { rejected, earlier_default };
+
 // Reads and checks a site file; throws SiteError (site_error.hpp) listing every problem found.
-Site load_site(const std::filesystem::path& file);
+Site load_site(const std::filesystem::path& file, AbsentPiers absent = AbsentPiers::rejected);
 // The same for text already in memory; `file_name` is used in the diagnostics.
-Site parse_site(std::string_view yaml_text, std::string_view file_name);
+Site parse_site(std::string_view yaml_text, std::string_view file_name,
+                AbsentPiers absent = AbsentPiers::rejected);
 
 }  // namespace pierflow::site
