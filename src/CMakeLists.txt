@@ -1,4 +1,6 @@
 # One static library per pipeline stage (README.md); src/app wires them into the program.
+# src/version: the build's version and git commit, which the outputs carry.
+add_subdirectory(version)
 add_subdirectory(sph)
 add_subdirectory(scene)
 add_subdirectory(report)

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "pierflow/site/site_error.hpp"
+#include "pierflow/version.hpp"
 #include "progress.hpp"
 #include "run.hpp"
 #include "subcommand.hpp"
@@ -94,6 +95,10 @@ int main(int argc, char** argv) {
   }
 #endif
   CLI::App cli{"pierflow: debris-flow impact on bridge piers by 3-D weakly-compressible SPH"};
+  std::string version = version_text();
+  version.pop_back();  // CLI11 ends the line
+  cli.set_version_flag("--version", version,
+                       "print the version, the git commit built and its date, and exit");
   cli.require_subcommand(1);
   CLI::App* run = cli.add_subcommand("run", "simulate one site and write its run directory");
   const app::AccuracyCommands accuracy_commands(cli);

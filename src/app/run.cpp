@@ -28,6 +28,7 @@
 #include "pierflow/scene/pier.hpp"
 #include "pierflow/site/resolution.hpp"
 #include "pierflow/sph/solver.hpp"
+#include "pierflow/version.hpp"
 #include "plan.hpp"
 #include "progress.hpp"
 #include "run_dir_lock.hpp"
@@ -177,6 +178,7 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   const material::DebrisInput& in = run.site.debris;
   const scene::Scene& scene = run.scene;
   const sph::SolverSettings& s = scene.settings;
+  fmt::print(out, "{}\n", build_text());
   fmt::print(out, "pierflow run: site {} ({}), {} scene\n", run.site.name,
              run.request.site_file.string(),
              site::kSceneTypeNames[static_cast<int>(run.site.scene_type())]);
@@ -605,6 +607,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                            {"samples", sampler->samples()}, {"piers", pier_loads_json(*sampler)}};
     }
     return json{
+        {"pierflow", build_json()},
         {"site",
          {{"name", run.site.name},
           {"file", run.request.site_file.string()},
@@ -654,7 +657,8 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       report::write_file_atomic(run.run_dir / "site.yaml", run.site_text);
       report::write_json_file(
           run.run_dir / "parameters.json",
-          {{"site",
+          {{"pierflow", build_json()},
+           {"site",
             {{"name", run.site.name},
              {"notes", run.site.notes},
              {"file", run.request.site_file.string()},

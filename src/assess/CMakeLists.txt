@@ -12,5 +12,6 @@ add_library(pierflow_assess STATIC
   signal.cpp
   vacuum_zone.cpp)
 target_link_libraries(pierflow_assess
-  PUBLIC pierflow_options pierflow_report pierflow_site nlohmann_json::nlohmann_json
+  PUBLIC pierflow_options pierflow_report pierflow_site pierflow_version
+         nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
