@@ -7,11 +7,48 @@
 
 namespace pierflow::app {
 
+void print_verdict(std::ostream& out, const assess::Assessment& a) {
+  const assess::Verdict& v = a.verdict;
+  if (v.outcome == assess::Outcome::not_assessed) {
+    fmt::print(out, "  verdict:       NOT ASSESSED: {}\n", v.why);
+  } else {
+    fmt::print(out, "  verdict:       {}\n",
+               v.outcome == assess::Outcome::fail ? "FAIL" + pages::verdict_summary(v).substr(4)
+                                                  : pages::verdict_summary(v));
+  }
+  for (const assess::CheckResult& c : v.failing) {
+    fmt::print(out, "    FAIL {}\n", pages::check_text(c));
+  }
+  for (const assess::CheckResult& c : v.passing)
+    fmt::print(out, "    pass {}\n", pages::check_text(c));
+  for (const assess::NotChecked& c : v.not_checked) {
+    if (c.check == "pier" && a.piers.size() == 1) continue;  // the verdict line says it
+    fmt::print(out, "    not checked: {}\n", pages::check_text(c));
+  }
+}
+
 void print_first_screen(std::ostream& out, const assess::Assessment& a) {
   const assess::PierAssessment& p = a.main();
   const assess::LoadFigures& L = p.loads;
   fmt::print(out, "assessment of {} ({}):\n", a.run.site_name, p.pier.label);
+  print_verdict(out, a);
   for (const std::string& w : a.warnings) fmt::print(out, "  warning: {}\n", w);
+  if (!p.reach.reached) {
+    // No load, risk level or recommendation for a pier the flow did not reach.
+    fmt::print(out,
+               "  load:          not assessed (largest filtered load {} on the {}, {} counts "
+               "as reaching the pier)\n",
+               pages::format_force(p.reach.largest_load_N),
+               p.load_component == "impact face" ? "impact face" : "whole pier (net)",
+               pages::format_force(p.reach.threshold_N));
+    fmt::print(out, "  blockage risk: not assessed\n");
+    for (const assess::Finding& f : p.risk.reasons) {
+      fmt::print(out, "    - from the site data: {}\n", f.because);
+    }
+    fmt::print(out, "  what to do:    {}\n", assess::what_to_do(p.reach));
+    fmt::print(out, "report: {}\n", (a.run.dir / "report.html").string());
+    return;
+  }
   const bool face = p.load_component == "impact face";
   const auto static_line = [](const assess::LoadFigures& F) {
     if (F.static_N) {
@@ -53,8 +90,10 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
 assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostream* out,
                                     const assess::Settings& settings) {
   assess::Assessment a = assess::assess_run(assess::load_run(dir), settings);
-  assess::update_summary(a);
+  // The reports first, the summary's verdict last: a summary with a verdict has its reports
+  // beside it, and an assessment stopped part way leaves the summary without one.
   pages::write_run_report(a);
+  assess::update_summary(a);
   if (out) print_first_screen(*out, a);
   return a;
 }

@@ -8,13 +8,15 @@
 
 namespace pierflow::app {
 
-// Reads the run directory, assesses it, rewrites summary.json atomically with the assessment
-// keys and writes report.html, report.md and figures/. Prints the first-screen answers to `out`
-// (if not null). Throws assess::RunDirError for a directory that cannot be assessed.
+// Reads the run directory, assesses it, writes report.html, report.md and figures/, then
+// rewrites summary.json atomically with the assessment keys (the verdict among them). Prints the
+// first-screen answers to `out` (if not null). Throws assess::RunDirError for a directory that
+// cannot be assessed.
 assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostream* out,
                                     const assess::Settings& settings = {});
 
-// Prints peak load, static load, blockage risk and what to do.
+// Prints the verdict (pass, fail or not assessed, with every check), then peak load, static
+// load, blockage risk and what to do; for a pier the flow did not reach, why, and no load.
 void print_first_screen(std::ostream& out, const assess::Assessment& a);
 
 }  // namespace pierflow::app

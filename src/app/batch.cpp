@@ -104,13 +104,22 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       control.progress_style = ProgressStyle::lines;
       control.stop_signal = stop_signal;
       const RunOutcome outcome = execute_run(prepared, control);
-      site_code = exit_code(outcome.status);
+      site_code = exit_code(outcome);
       e.status = outcome.status == RunStatus::complete ? "complete" : "failed";
       e.error = outcome.error;
       if (outcome.status == RunStatus::interrupted) e.status = "interrupted";
-      if (outcome.status == RunStatus::complete && !prepared.scene.piers.empty()) {
+      if (outcome.verdict == assess::Outcome::not_assessed) {
+        e.status = "not assessed";
+        e.error = outcome.verdict_why;
+      }
+      if (outcome.status == RunStatus::complete && outcome.verdict) {
         // execute_run() assessed the completed run; the index takes its figures from there.
         const nlohmann::json summary = report::read_json_file(outcome.summary_path);
+        e.verdict = summary.at("verdict").at("outcome").get<std::string>();
+        for (const nlohmann::json& c : summary.at("verdict").at("failing")) {
+          e.failing.push_back(c.at("check").get<std::string>() + ", " +
+                              c.at("pier").get<std::string>());
+        }
         const auto number = [](const nlohmann::json& v) {
           return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
         };

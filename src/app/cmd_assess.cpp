@@ -31,8 +31,8 @@ void add_assess_command(CLI::App& cli, int& exit_code) {
       } catch (const InputError& e) {
         throw assess::RunDirError(e.what());
       }
-      assess_directory(*dir, &std::cout, *settings);
-      return kExitOk;
+      const assess::Assessment a = assess_directory(*dir, &std::cout, *settings);
+      return a.verdict.outcome == assess::Outcome::not_assessed ? kExitNotAssessed : kExitOk;
     });
   });
 }

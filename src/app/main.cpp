@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI::Option* out_option =
       run->add_option("--out", out_dir, "run directory (default: runs/<site>-<preset>)");
+  CLI::Option* force_option =
+      run->add_flag("--force", request.force,
+                    "replace a completed run in the run directory (refused without it)");
   CLI::Option* checkpoint_option = run->add_option(
       "--checkpoint-every", checkpoint_min,
       "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");

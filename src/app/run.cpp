@@ -368,6 +368,13 @@ std::vector<std::string> series_comments(const PreparedRun& run) {
 
 }  // namespace
 
+int exit_code(const RunOutcome& outcome) {
+  if (outcome.status == RunStatus::complete && outcome.verdict == assess::Outcome::not_assessed) {
+    return kExitNotAssessed;
+  }
+  return exit_code(outcome.status);
+}
+
 int exit_code(RunStatus status) {
   switch (status) {
     case RunStatus::complete:
@@ -749,7 +756,9 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
   // A completed run ends with its assessment (summary.json keys and the reports).
   if (outcome.status == RunStatus::complete && !scene.piers.empty()) {
     try {
-      assess_directory(run.run_dir, control.out);
+      const assess::Assessment a = assess_directory(run.run_dir, control.out);
+      outcome.verdict = a.verdict.outcome;
+      outcome.verdict_why = a.verdict.why;
     } catch (const std::exception& e) {
       outcome.status = RunStatus::failed;
       outcome.error = fmt::format("the run completed but its assessment failed: {}", e.what());

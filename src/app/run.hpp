@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pierflow/assess/verdict.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/scene/scene.hpp"
 #include "pierflow/site/site.hpp"
@@ -30,6 +31,9 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;        // output could not be written, or another failure
 inline constexpr int kExitBadInput = 2;       // site file, options or run directory rejected
 inline constexpr int kExitUnstable = 3;       // numerical instability (the health check stopped)
+// The run completed (or `assess` ran) but its verdict is "not assessed": the flow did not reach
+// the pier by the end of the run (docs/assessment.md §1 and §6, "The verdict").
+inline constexpr int kExitNotAssessed = 4;
 inline constexpr int kExitInterrupted = 130;  // SIGINT or SIGTERM
 
 // A problem with what the user asked for, found before anything is written (other than the
@@ -130,9 +134,15 @@ struct RunOutcome {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   std::string error;  // what stopped an unstable or failed run
+  // The verdict of a completed run's assessment; none for a scene without piers, a run that did
+  // not complete, or an assessment that failed.
+  std::optional<assess::Outcome> verdict;
+  std::string verdict_why;  // why it is not assessed
 };
 
 int exit_code(RunStatus status);
+// exit_code(status), and kExitNotAssessed for a completed run whose verdict is not assessed.
+int exit_code(const RunOutcome& outcome);
 
 // Builds the solver, prints the plan, creates the run directory and runs to the duration (or
 // until stopped). Throws InputError (before anything is written) when the run directory cannot

@@ -7,10 +7,12 @@ add_library(pierflow_assess STATIC
   assessment_json.cpp
   footprint.cpp
   loads.cpp
+  reach.cpp
   rules.cpp
   run_record.cpp
   signal.cpp
-  vacuum_zone.cpp)
+  vacuum_zone.cpp
+  verdict.cpp)
 target_link_libraries(pierflow_assess
   PUBLIC pierflow_options pierflow_report pierflow_site pierflow_version
          nlohmann_json::nlohmann_json

@@ -370,7 +370,12 @@ PierAssessment loads_of_pier(const RunRecord& run, std::size_t k, const Settings
   if (p.t_s.empty()) {
     throw RunDirError(fmt::format("{}: the series holds no sample", run.series_file.string()));
   }
-  p.loads = assess_loads(t, force, v, run.rate_Hz, s.filter, s.settle);
+  // Reached: the load on the impact face (format 1: the net load) rises to the reach threshold
+  // (reach.hpp); the net load of format 2 beside it counts any contact, since the loads on the
+  // faces of a pier surrounded by debris cancel in it.
+  const double reach_N =
+      kReachFractionOfLayerLoad * layer_load_N(run.density_kg_m3, run.dx_m, p.width_normal_m);
+  p.loads = assess_loads(t, force, v, run.rate_Hz, s.filter, s.settle, reach_N);
   p.net_loads = face ? assess_loads(t, net, v, run.rate_Hz, s.filter, s.settle) : p.loads;
   return p;
 }
@@ -460,10 +465,21 @@ FluidAtFace fluid_at_face(const report::VtuSnapshot& snap, const PierFootprint& 
   return f;
 }
 
-// Run-up at the impact face of every pier in every snapshot, and the density near the face in
-// the snapshot nearest the pier's peak.
+// The fluid front of a snapshot: the largest x of a fluid particle (kind 0; fluid that left the
+// domain is kind 2 and no longer flows).
+std::optional<double> front_x_m(const report::VtuSnapshot& snap) {
+  const std::vector<double>& kind = snap.point_data.at("kind").values;
+  std::optional<double> front;
+  for (std::size_t i = 0; i < snap.points; ++i) {
+    if (kind[i] == 0.0 && (!front || snap.x_m[i] > *front)) front = snap.x_m[i];
+  }
+  return front;
+}
+
+// Run-up at the impact face of every pier in every snapshot, the density near the face in the
+// snapshot nearest the pier's peak, and the fluid front of every snapshot.
 void face_runup_and_density(const RunRecord& run, const Settings& s,
-                            std::vector<PierAssessment>& piers) {
+                            std::vector<PierAssessment>& piers, std::vector<FrontSample>& front) {
   std::vector<std::size_t> peak_snapshot(piers.size(), 0);
   for (std::size_t k = 0; k < piers.size(); ++k) {
     if (!run.snapshots.empty()) {
@@ -474,6 +490,7 @@ void face_runup_and_density(const RunRecord& run, const Settings& s,
   for (std::size_t si = 0; si < run.snapshots.size(); ++si) {
     const double t = run.snapshots[si].t_s;
     const report::VtuSnapshot snap = read_snapshot(run.snapshots[si].file);
+    front.push_back({t, front_x_m(snap)});
     for (std::size_t k = 0; k < piers.size(); ++k) {
       PierAssessment& p = piers[k];
       const FluidAtFace f = fluid_at_face(snap, p.pier, band, run.dx_m);
@@ -552,6 +569,23 @@ RuleInputs rule_inputs(const PierAssessment& p, const RunRecord& run, const Loca
   return in;
 }
 
+// Whether the flow reached the pier, from its loads, and where it did not, why: the front's
+// position and speed at the end of the record (reach.hpp).
+Reach reach_of(const PierAssessment& p, const RunRecord& run,
+               const std::vector<FrontSample>& front) {
+  ReachInputs in;
+  in.contact = p.loads.contact;
+  in.largest_load_N = p.loads.contact ? p.loads.peak_N : 0.0;
+  in.threshold_N = p.loads.reach_threshold_N;
+  in.face_x_m = bounding_box(p.pier).x_lo_m;
+  in.dx_m = run.dx_m;
+  in.start_s = p.t_s.front();
+  // the time the run reached: the final snapshot's, a little after the last sample's
+  in.end_s = std::max(p.t_s.back(), front.empty() ? p.t_s.back() : front.back().t_s);
+  in.front = front;
+  return judge_reach(in);
+}
+
 // Regime, run-up rise, scour, boulder impact, cross-checks and the rules of a pier whose flow
 // and run-up are known.
 void judge_pier(PierAssessment& p, const RunRecord& run, const Settings& s) {
@@ -588,10 +622,16 @@ Assessment assess_run(RunRecord run, const Settings& s) {
       a.warnings.push_back("series format 1: " + a.piers.back().pier_loads.unavailable_reason);
     }
   }
-  face_runup_and_density(run, s, a.piers);
+  face_runup_and_density(run, s, a.piers, a.front);
   if (run.snapshots.empty()) a.warnings.push_back("no snapshots: run-up is not assessed");
-  // after the snapshots: Re, the cross-checks and the run-up rise take what they found
-  for (PierAssessment& p : a.piers) judge_pier(p, run, s);
+  // after the snapshots: Re, the cross-checks, the run-up rise and the front take what they found
+  std::vector<PierVerdictInput> verdict_inputs;
+  for (PierAssessment& p : a.piers) {
+    judge_pier(p, run, s);
+    p.reach = reach_of(p, run, a.front);
+    verdict_inputs.push_back({p.pier.label, p.reach.reached, p.reach.why, p.rule_inputs});
+  }
+  a.verdict = make_verdict(verdict_inputs);
   for (std::size_t k = 1; k < a.piers.size(); ++k) {
     if (a.piers[k].loads.peak_N > a.piers[a.governing].loads.peak_N) a.governing = k;
   }

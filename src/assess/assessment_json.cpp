@@ -7,6 +7,7 @@
 #include "pierflow/assess/assessment.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/version.hpp"
 
 namespace pierflow::assess {
 namespace {
@@ -24,6 +25,8 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
       {"component", std::move(component)},
       {"filter", {{"kind", s.filter.kind()}, {"cutoff_Hz", s.filter.cutoff_Hz}}},
       {"reached", L.reached},
+      {"contact", L.contact},
+      {"reach_threshold_N", L.reach_threshold_N},
       {"arrival_time_s", L.reached ? json(L.arrival_time_s) : json(nullptr)},
       {"peak_N", L.peak_N},
       {"peak_time_s", L.peak_time_s},
@@ -43,13 +46,14 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
         {"median_abs_N", L.window_median_abs_N},
         {"mean_velocity_m_s", L.window_velocity_m_s}}},
       {"settle_criteria",
-       fmt::format("final window clamp({:g} x record, {:g} s, {:g} s); filtered force within "
-                   "+-{:g} % of its window mean and mean impact velocity <= {:g} % of the "
-                   "approach velocity; a window mean and median |force| below {:g} % of the peak is a "
-                   "settled zero load; a margin within a factor {:g} of 1 is marginal",
-                   s.settle.window_fraction, s.settle.min_window_s, s.settle.max_window_s,
-                   100.0 * s.settle.band_fraction, 100.0 * s.settle.rest_velocity_fraction,
-                   100.0 * s.settle.zero_fraction_of_peak, s.settle.marginal_factor)},
+       fmt::format(
+           "final window clamp({:g} x record, {:g} s, {:g} s); filtered force within "
+           "+-{:g} % of its window mean and mean impact velocity <= {:g} % of the "
+           "approach velocity; a window mean and median |force| below {:g} % of the peak is a "
+           "settled zero load; a margin within a factor {:g} of 1 is marginal",
+           s.settle.window_fraction, s.settle.min_window_s, s.settle.max_window_s,
+           100.0 * s.settle.band_fraction, 100.0 * s.settle.rest_velocity_fraction,
+           100.0 * s.settle.zero_fraction_of_peak, s.settle.marginal_factor)},
       {"not_settled_reasons", L.not_settled_reasons},
       {"amplification", optional_number(L.amplification)},
   };
@@ -204,6 +208,56 @@ json finding_json(const Finding& f) {
       {"rule", f.rule}, {"topic", to_string(f.topic)}, {"text", f.text}, {"because", f.because}};
 }
 
+json verdict_json(const Verdict& v) {
+  json failing = json::array(), passing = json::array(), not_checked = json::array();
+  for (const CheckResult& c : v.failing) {
+    failing.push_back({{"check", c.check},
+                       {"pier", c.pier},
+                       {"rule", c.rule},
+                       {"figures", c.figures},
+                       {"to_pass", c.to_pass}});
+  }
+  for (const CheckResult& c : v.passing) {
+    passing.push_back(
+        {{"check", c.check}, {"pier", c.pier}, {"rule", c.rule}, {"figures", c.figures}});
+  }
+  for (const NotChecked& c : v.not_checked) {
+    not_checked.push_back({{"check", c.check}, {"pier", c.pier}, {"why", c.why}});
+  }
+  return {{"outcome", to_string(v.outcome)},
+          {"why", v.why.empty() ? json(nullptr) : json(v.why)},
+          {"failing", failing},
+          {"passing", passing},
+          {"not_checked", not_checked},
+          {"rules",
+           "each check compares a figure with the threshold of a rule of the rule table: fail "
+           "when a check of a reached pier fails, else not assessed when a pier was not reached "
+           "(or nothing could be checked), else pass (docs/assessment.md §6, \"The verdict\")"}};
+}
+
+json reach_json(const PierAssessment& p) {
+  const Reach& r = p.reach;
+  return {{"pier", p.pier.label},
+          {"reached", r.reached},
+          {"contact", r.contact},
+          {"largest_load_N", r.largest_load_N},
+          {"threshold_N", r.threshold_N},
+          {"rule",
+           fmt::format("reached when the filtered load on the impact face rises to at least {:g} "
+                       "x rho g dx^2 D / 2, the face load of a still layer one particle spacing "
+                       "deep (docs/assessment.md §1)",
+                       kReachFractionOfLayerLoad)},
+          {"front_x_m", optional_number(r.front_x_m)},
+          {"front_time_s", optional_number(r.front_time_s)},
+          {"gap_m", optional_number(r.gap_m)},
+          {"front_speed_m_s", optional_number(r.front_speed_m_s)},
+          {"speed_window_s", optional_number(r.speed_window_s)},
+          {"front_stopped", r.front_stopped},
+          {"front_passed", r.front_passed},
+          {"estimated_arrival_s", optional_number(r.estimated_arrival_s)},
+          {"why", r.why.empty() ? json(nullptr) : json(r.why)}};
+}
+
 }  // namespace
 
 json assessment_json(const Assessment& a) {
@@ -214,6 +268,7 @@ json assessment_json(const Assessment& a) {
   json piers = json::array();
   for (const PierAssessment& q : a.piers) {
     json entry = {{"label", q.pier.label},
+                  {"reached", q.reach.reached},
                   {"peak_N", q.loads.peak_N},
                   {"static_N", optional_number(q.loads.static_N)},
                   {"net_peak_N", q.net_loads.peak_N},
@@ -229,8 +284,11 @@ json assessment_json(const Assessment& a) {
   }
   const RuleInputs& in = p.rule_inputs;
   return {
+      {"verdict", verdict_json(a.verdict)},
+      {"reach", reach_json(p)},
       {"assessment",
        {{"pier", p.pier.label},
+        {"pierflow", build_json()},
         {"pier_choice", a.piers.size() > 1 ? "the pier with the largest filtered peak load on "
                                              "its impact face (net, from a series of format 1)"
                                            : "the only pier"},
@@ -258,10 +316,13 @@ json assessment_json(const Assessment& a) {
       {"risk",
        {{"blockage", p.risk.blockage},
         {"points", p.risk.points},
-        {"levels", "0 points low, 1-2 medium, 3 or more high"},
+        {"levels",
+         "0 points low, 1-2 medium, 3 or more high; not assessed where the flow did not reach "
+         "the pier"},
         {"reasons", reasons},
-        {"required_clearance_m", required_clearance_m(in)},
-        {"required_clearance_empirical_m", required_clearance_empirical_m(in)},
+        {"required_clearance_m", in.reached ? json(required_clearance_m(in)) : json(nullptr)},
+        {"required_clearance_empirical_m",
+         in.reached ? json(required_clearance_empirical_m(in)) : json(nullptr)},
         {"freeboard_m", kFreeboard_m},
         {"local_scour_m", in.froude ? json(p.scour_depth_m) : json(nullptr)}}},
       {"recommendations", recommendations},

@@ -12,7 +12,7 @@ namespace pierflow::assess {
 
 LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx_N,
                          std::span<const double> v_m_s, double rate_Hz, const LowPassFilter& filter,
-                         const SettleCriteria& c) {
+                         const SettleCriteria& c, double reach_N) {
   const std::size_t n = t_s.size();
   if (n == 0 || fx_N.size() != n || v_m_s.size() != n) {
     throw std::invalid_argument(
@@ -30,12 +30,13 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
     }
   }
   L.window_end_s = t_s[n - 1];
+  L.reach_threshold_N = reach_N;
   if (arrival == n) {
     L.amplification_note = "the flow never reached the pier";
     L.not_settled_reasons.push_back("the flow never reached the pier: there is no load");
     return L;
   }
-  L.reached = true;
+  L.contact = true;
   L.arrival_time_s = t_s[arrival];
   L.arrival_index = arrival;
   std::size_t ipeak = arrival, iraw = arrival;
@@ -48,6 +49,15 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
   L.peak_index = ipeak;
   L.peak_raw_N = fx_N[iraw];
   L.peak_raw_time_s = t_s[iraw];
+  if (!(L.peak_N >= reach_N)) {
+    L.amplification_note = "the flow did not reach the pier";
+    L.not_settled_reasons.push_back(
+        fmt::format("the flow did not reach the pier: the filtered force rose to {:.3g} N only, "
+                    "below the {:.3g} N that counts as reaching it",
+                    L.peak_N, reach_N));
+    return L;
+  }
+  L.reached = true;
   for (std::size_t i = arrival; i <= ipeak; ++i) {
     const double v = L.filtered_velocity_m_s[i];
     if (std::isfinite(v) && v > L.approach_velocity_m_s) {

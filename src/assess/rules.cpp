@@ -330,7 +330,12 @@ RiskAssessment apply_rules(const RuleInputs& in) {
       r.recommendations.push_back(std::move(f));
     }
   }
-  r.blockage = r.points >= kBlockageHighPoints ? "high" : r.points >= 1 ? "medium" : "low";
+  // No risk level where the flow did not reach the pier: the boulder rules, which need no flow,
+  // may still have found something, but the level would read as the flow's.
+  r.blockage = !in.reached                       ? "not assessed"
+               : r.points >= kBlockageHighPoints ? "high"
+               : r.points >= 1                   ? "medium"
+                                                 : "low";
   return r;
 }
 

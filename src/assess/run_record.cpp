@@ -84,6 +84,7 @@ RunRecord load_run(const fs::path& dir) {
   }
   const json summary = read_json(summary_file);
   const json parameters = read_json(parameters_file);
+  r.build = summary.value("pierflow", json(nullptr));
   const json& site = key(summary, "site", summary_file);
   r.site_name = key(site, "name", summary_file).get<std::string>();
   r.scene_type = key(site, "scene_type", summary_file).get<std::string>();

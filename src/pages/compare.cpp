@@ -1,9 +1,11 @@
 // `pierflow compare`: several runs side by side.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/svg.hpp"
+#include "pierflow/version.hpp"
 #include "summary_rows.hpp"
 
 namespace pierflow::pages {
@@ -102,6 +104,7 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
   for (std::size_t r = 0; r < rows.front().size(); ++r) {
     add_row(rows.front()[r].label, [&](std::size_t k) { return rows[k][r].value; });
   }
+  add_row("run by", [&](std::size_t k) { return recorded_build_text(runs[k]->run.build); });
   add_row("recommendations", [&](std::size_t k) {
     std::string s;
     for (const assess::Finding& f : runs[k]->main().risk.recommendations) {
@@ -113,10 +116,13 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
       "</table>\n<p>Filter of every force: " + escape_xml(runs.front()->settings.filter.kind()) +
       ".</p>\n<h2>Force-time curves</h2>\n" + force_svg +
       "<h2>Vacuum-zone extents</h2>\n<div class=\"side\">" + length_svg + width_svg +
-      "</div>\n</body>\n</html>\n";
+      "</div>\n<p><small>Compared by " + escape_xml(build_text()) +
+      ".</small></p>\n</body>\n</html>\n";
   md += "\nFilter of every force: " + runs.front()->settings.filter.kind() +
         ".\n\n![force](figures/compare_force.svg)\n\n![vacuum-zone length](figures/"
-        "compare_vacuum_length.svg) ![vacuum-zone width](figures/compare_vacuum_width.svg)\n";
+        "compare_vacuum_length.svg) ![vacuum-zone width](figures/compare_vacuum_width.svg)\n\n"
+        "Compared by " +
+        build_text() + ".\n";
   report::write_file_atomic(out_dir / "compare.md", md);
   report::write_file_atomic(out_dir / "compare.html", html);
 }
@@ -124,44 +130,58 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
 void write_batch_index(const std::vector<BatchEntry>& entries, const std::string& shard,
                        const fs::path& out_dir, const std::string& name) {
   std::string md = fmt::format(
-      "# pierflow batch{}\n\n| site | status | peak, impact face | static, impact face | peak, "
-      "whole pier (net) | static, whole pier (net) | overturning moment peak | blockage | "
-      "report |\n|---|---|---|---|---|---|---|---|---|\n",
+      "# pierflow batch{}\n\n| site | status | verdict | peak, impact face | static, impact face "
+      "| peak, whole pier (net) | static, whole pier (net) | overturning moment peak | blockage | "
+      "report |\n|---|---|---|---|---|---|---|---|---|---|\n",
       shard.empty() ? "" : " (shard " + shard + ")");
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<link rel=\"icon\" "
       "href=\"data:,\">\n<title>pierflow batch</title>\n<style>body{{font-family:sans-serif;"
       "max-width:1000px;margin:1em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid "
-      "#ccc;padding:.25em .5em;text-align:left}}th{{background:#f0f0f0}}</style>\n</head>\n<body>\n"
-      "<h1>pierflow batch{}</h1>\n<table>\n<tr><th>site</th><th>status</th><th>peak load, "
-      "impact face</th><th>static load, impact face</th><th>peak load, whole pier (net)</th>"
+      "#ccc;padding:.25em .5em;text-align:left}}th{{background:#f0f0f0}}.fail{{color:#c62828;"
+      "font-weight:bold}}.pass{{color:#1a7f37}}</style>\n</head>\n<body>\n"
+      "<h1>pierflow batch{}</h1>\n<table>\n<tr><th>site</th><th>status</th><th>verdict</th>"
+      "<th>peak load, impact face</th><th>static load, impact face</th><th>peak load, whole pier "
+      "(net)</th>"
       "<th>static load, whole pier (net)</th><th>overturning moment peak</th><th>blockage "
       "risk</th><th>report</th></tr>\n",
       shard.empty() ? "" : " (shard " + escape_xml(shard) + ")");
   for (const BatchEntry& e : entries) {
     const std::string site = e.site_name.empty() ? e.site_file : e.site_name;
     const std::string link = (e.run_dir / "report.html").generic_string();
-    const bool has_report = e.status == "complete" && e.peak_N.has_value();
+    const bool has_report = !e.verdict.empty();
+    const bool assessed = has_report && e.verdict != "not assessed";
+    std::string verdict = e.verdict.empty() ? "-" : e.verdict;
+    if (!e.failing.empty()) verdict += fmt::format(" ({})", fmt::join(e.failing, "; "));
+    const std::string verdict_class = e.verdict == "fail"   ? " class=\"fail\""
+                                      : e.verdict == "pass" ? " class=\"pass\""
+                                                            : "";
     const std::string status = e.error.empty() ? e.status : e.status + ": " + e.error;
+    // a pier the flow did not reach has no load to list
+    const auto force = [&](const std::optional<double>& N) {
+      return assessed ? format_force(N) : std::string("-");
+    };
     const auto static_text = [&](const std::optional<double>& N) {
-      return N ? format_force(N) : (has_report ? "not settled" : "-");
+      return N && assessed ? format_force(N) : (assessed ? "not settled" : "-");
     };
     const std::string moment =
-        e.moment_peak_N_m ? fmt::format("{:.3g} N m", *e.moment_peak_N_m) : "-";
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", site, status,
-                      format_force(e.peak_N), static_text(e.static_N), format_force(e.net_peak_N),
+        e.moment_peak_N_m && assessed ? fmt::format("{:.3g} N m", *e.moment_peak_N_m) : "-";
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", site, status,
+                      verdict, force(e.peak_N), static_text(e.static_N), force(e.net_peak_N),
                       static_text(e.net_static_N), moment, e.blockage.empty() ? "-" : e.blockage,
                       has_report ? "[report](" + link + ")" : "-");
     html += fmt::format(
-        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}"
-        "</td><td>{}</td></tr>\n",
-        escape_xml(site), escape_xml(status), format_force(e.peak_N),
-        escape_xml(static_text(e.static_N)), format_force(e.net_peak_N),
+        "<tr><td>{}</td><td>{}</td><td{}>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        escape_xml(site), escape_xml(status), verdict_class, escape_xml(verdict), force(e.peak_N),
+        escape_xml(static_text(e.static_N)), force(e.net_peak_N),
         escape_xml(static_text(e.net_static_N)), moment,
         escape_xml(e.blockage.empty() ? "-" : e.blockage),
         has_report ? "<a href=\"" + escape_xml(link) + "\">report</a>" : "-");
   }
-  html += "</table>\n</body>\n</html>\n";
+  html += "</table>\n<p><small>Made by " + escape_xml(build_text()) +
+          ".</small></p>\n</body>\n</html>\n";
+  md += "\nMade by " + build_text() + ".\n";
   fs::create_directories(out_dir);
   report::write_file_atomic(out_dir / (name + ".md"), md);
   report::write_file_atomic(out_dir / (name + ".html"), html);

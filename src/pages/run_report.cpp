@@ -24,10 +24,65 @@ h1{font-size:1.5em;margin-bottom:.2em}h2{border-bottom:1px solid #ccc;padding-bo
 .warn{border-left:4px solid #e69500;background:#fff7e6;padding:.4em .8em;margin:.6em 0}
 table{border-collapse:collapse;margin:.6em 0;font-size:.92em}td,th{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:top}
 th{background:#f0f0f0}.emp{color:#6a3d9a;font-weight:bold}figure{margin:1em 0}svg{max-width:100%;height:auto}
-small{color:#555})";
+small{color:#555}
+.verdict{border:3px solid #777;border-radius:8px;padding:.4em 1em;margin:1em 0}
+.verdict h2{border:none;margin:.2em 0;font-size:1.6em}
+.verdict-pass{border-color:#1a7f37}.verdict-pass h2{color:#1a7f37}
+.verdict-fail{border-color:#c62828;background:#fff5f5}.verdict-fail h2{color:#c62828}
+.verdict-none{border-color:#777;background:#f4f4f4}.verdict-none h2{color:#444}
+.check-fail{color:#c62828}.check-pass{color:#1a7f37}.check-none{color:#555})";
 
 std::string risk_class(const std::string& level) {
-  return "risk-" + level;
+  return level == "low" || level == "medium" || level == "high" ? "risk-" + level : "risk-none";
+}
+
+std::string verdict_class(assess::Outcome outcome) {
+  switch (outcome) {
+    case assess::Outcome::pass:
+      return "verdict-pass";
+    case assess::Outcome::fail:
+      return "verdict-fail";
+    case assess::Outcome::not_assessed:
+      break;
+  }
+  return "verdict-none";
+}
+
+// The verdict at the top of the page: the outcome, each failing check in red with what it would
+// take to pass, the passing ones, and those that could not be checked.
+std::string verdict_html(const assess::Assessment& a) {
+  const assess::Verdict& v = a.verdict;
+  std::string h =
+      fmt::format("<div class=\"verdict {}\">\n<h2>Verdict: {}</h2>\n", verdict_class(v.outcome),
+                  escape_xml(std::string(assess::to_string(v.outcome))));
+  if (v.outcome == assess::Outcome::not_assessed) {
+    h += fmt::format("<p><b>Not assessed:</b> {}.</p>\n", escape_xml(v.why));
+    const std::string todo = assess::what_to_do(a.main().reach);
+    if (!todo.empty()) h += fmt::format("<p><b>What to do:</b> {}.</p>\n", escape_xml(todo));
+    h += "<p><small>No load, risk level or recommendation is given for a pier the flow did not "
+         "reach (docs/assessment.md §1).</small></p>\n";
+  } else {
+    h += fmt::format("<p>{}</p>\n", escape_xml(verdict_summary(v)));
+  }
+  h += "<ul>\n";
+  for (const assess::CheckResult& c : v.failing) {
+    h += fmt::format("<li class=\"check-fail\"><b>FAIL</b> {} <small>(rule {})</small></li>\n",
+                     escape_xml(check_text(c)), escape_xml(c.rule));
+  }
+  for (const assess::CheckResult& c : v.passing) {
+    h += fmt::format("<li class=\"check-pass\"><b>pass</b> {}</li>\n", escape_xml(check_text(c)));
+  }
+  for (const assess::NotChecked& c : v.not_checked) {
+    if (c.check == "pier" && a.piers.size() == 1) continue;  // the reason above says it
+    h += fmt::format("<li class=\"check-none\"><b>not checked</b> {}</li>\n",
+                     escape_xml(check_text(c)));
+  }
+  h += "</ul>\n";
+  if (!v.failing.empty() || !v.passing.empty()) {
+    h += "<p><small>Each check compares a figure of the run with the threshold of a rule of the "
+         "rule table (docs/assessment.md §6).</small></p>\n";
+  }
+  return h + "</div>\n";
 }
 
 std::string findings_list(const std::vector<assess::Finding>& findings, bool with_because) {
@@ -136,9 +191,38 @@ std::string warnings_html(const assess::Assessment& a) {
   return h;
 }
 
+// The first screen of a pier the flow did not reach: how near it came, and no load figure.
+std::string not_reached_glance_html(const assess::PierAssessment& p) {
+  const assess::Reach& r = p.reach;
+  std::string h = "<div class=\"glance\">\n";
+  h += fmt::format(
+      "<div class=\"card\"><h3>Load on the {}</h3><div class=\"big\">not assessed</div>"
+      "<small>largest filtered load {} against the {} that counts as reaching the pier</small>"
+      "</div>\n",
+      escape_xml(detail::load_name(p)), format_force(r.largest_load_N),
+      format_force(r.threshold_N));
+  h += fmt::format(
+      "<div class=\"card\"><h3>Flow front at the end</h3><div class=\"big\">{}</div>"
+      "<small>{}</small></div>\n",
+      r.gap_m ? fmt::format("{:.3g} m short", *r.gap_m) : std::string("-"),
+      r.estimated_arrival_s ? fmt::format("advancing at {:.3g} m/s: arrival at about t = {:.3g} s",
+                                          r.front_speed_m_s.value_or(0.0), *r.estimated_arrival_s)
+      : r.front_stopped     ? std::string("stopped upstream")
+      : r.front_passed      ? std::string("past the pier")
+                            : std::string("not known"));
+  h += "<div class=\"card\"><h3>Blockage risk</h3><div class=\"big risk-none\">not "
+       "assessed</div>" +
+       (p.risk.reasons.empty()
+            ? std::string()
+            : "<small>from the site data alone:</small>" + findings_list(p.risk.reasons, true)) +
+       "</div>\n</div>\n";
+  return h;
+}
+
 // The first screen: the cards an engineer reads first, what to do last.
 std::string glance_html(const assess::Assessment& a) {
   const assess::PierAssessment& p = a.main();
+  if (!p.reach.reached) return not_reached_glance_html(p);
   const assess::LoadFigures& L = p.loads;
   const std::string on = detail::load_name(p);
   std::string h = "<div class=\"glance\">\n";
@@ -342,16 +426,16 @@ std::string all_piers_html(const assess::Assessment& a) {
 }
 
 std::string footer_html(const assess::Assessment& a) {
-  return fmt::format(
-      "<p><small>pierflow; run directory {}; run {}.</small></p>\n</body>\n</html>\n",
-      escape_xml(a.run.dir.filename().string()), a.run.complete ? "complete" : "incomplete");
+  return fmt::format("<p><small>Run directory {}; run {}; {}.</small></p>\n</body>\n</html>\n",
+                     escape_xml(a.run.dir.filename().string()),
+                     a.run.complete ? "complete" : "incomplete", escape_xml(build_footer(a)));
 }
 
 }  // namespace
 
 std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) {
   const assess::PierAssessment& p = a.main();
-  return head_html(a) + warnings_html(a) + glance_html(a) + provenance_html(p) +
+  return head_html(a) + verdict_html(a) + warnings_html(a) + glance_html(a) + provenance_html(p) +
          key_figures_html(a) + loads_html(a, fig) + cross_checks_html(p) +
          flow_around_pier_html(a, fig) + regime_html(p) + risk_html(p) + all_piers_html(a) +
          footer_html(a);
@@ -362,23 +446,52 @@ std::string run_report_markdown(const assess::Assessment& a) {
   const assess::LoadFigures& L = p.loads;
   std::string m = fmt::format("# Debris-flow assessment of {}: {}\n\n{}\n\n", p.pier.label,
                               a.run.site_name, run_line(a));
+  const assess::Verdict& v = a.verdict;
+  m += fmt::format("## Verdict: {}\n\n", assess::to_string(v.outcome));
+  if (v.outcome == assess::Outcome::not_assessed) {
+    m += "**Not assessed:** " + v.why + ".\n\n";
+    const std::string todo = assess::what_to_do(p.reach);
+    if (!todo.empty()) m += "**What to do:** " + todo + ".\n\n";
+    m += "No load, risk level or recommendation is given for a pier the flow did not reach "
+         "(docs/assessment.md §1).\n\n";
+  } else {
+    m += verdict_summary(v) + "\n\n";
+  }
+  for (const assess::CheckResult& c : v.failing) {
+    m += "* **FAIL** " + check_text(c) + " (rule " + c.rule + ")\n";
+  }
+  for (const assess::CheckResult& c : v.passing) m += "* pass: " + check_text(c) + "\n";
+  for (const assess::NotChecked& c : v.not_checked) {
+    if (c.check == "pier" && a.piers.size() == 1) continue;
+    m += "* not checked: " + check_text(c) + "\n";
+  }
+  m += "\n";
   for (const std::string& w : a.warnings) m += "> **warning:** " + w + "\n\n";
   const std::string on = detail::load_name(p);
-  m += fmt::format(
-      "* **Peak load, {} (simulated):** {} at t = {:.3g} s ({}); raw maximum {}; whole pier "
-      "(net) {}\n",
-      on, format_force(L.peak_N), L.peak_time_s, a.settings.filter.kind(),
-      format_force(L.peak_raw_N), format_force(p.net_loads.peak_N));
-  m += fmt::format("* **Static load, {} (simulated):** {}; whole pier (net) {}\n", on,
-                   detail::static_text(L),
-                   p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled");
-  m += fmt::format("* **Base shear and overturning moment:** {}; {}\n", pier_headline(p),
-                   pier_detail(p));
-  m += "* **Blockage risk:** " + p.risk.blockage;
-  for (const assess::Finding& f : p.risk.reasons) m += "; " + f.because;
-  m += "\n* **What to do:**\n";
-  for (const assess::Finding& f : p.risk.recommendations) {
-    m += fmt::format("  * {}: {} (because {})\n", assess::to_string(f.topic), f.text, f.because);
+  if (!p.reach.reached) {
+    m += fmt::format(
+        "* **Load on the {}:** not assessed (largest filtered load {} against the {} that "
+        "counts as reaching the pier)\n* **Blockage risk:** not assessed",
+        on, format_force(p.reach.largest_load_N), format_force(p.reach.threshold_N));
+    for (const assess::Finding& f : p.risk.reasons) m += "; from the site data: " + f.because;
+    m += "\n";
+  } else {
+    m += fmt::format(
+        "* **Peak load, {} (simulated):** {} at t = {:.3g} s ({}); raw maximum {}; whole pier "
+        "(net) {}\n",
+        on, format_force(L.peak_N), L.peak_time_s, a.settings.filter.kind(),
+        format_force(L.peak_raw_N), format_force(p.net_loads.peak_N));
+    m += fmt::format("* **Static load, {} (simulated):** {}; whole pier (net) {}\n", on,
+                     detail::static_text(L),
+                     p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled");
+    m += fmt::format("* **Base shear and overturning moment:** {}; {}\n", pier_headline(p),
+                     pier_detail(p));
+    m += "* **Blockage risk:** " + p.risk.blockage;
+    for (const assess::Finding& f : p.risk.reasons) m += "; " + f.because;
+    m += "\n* **What to do:**\n";
+    for (const assess::Finding& f : p.risk.recommendations) {
+      m += fmt::format("  * {}: {} (because {})\n", assess::to_string(f.topic), f.text, f.because);
+    }
   }
   m += "\nSimulated: force and velocity series, vacuum zone, deposit, run-up. Empirical (not "
        "simulated): cross-check loads, boulder impact, empirical run-up, HEC-18 scour.\n\n";
@@ -420,6 +533,8 @@ std::string run_report_markdown(const assess::Assessment& a) {
                        f.because);
     }
   }
+  m += fmt::format("\nRun directory {}; run {}; {}.\n", a.run.dir.filename().string(),
+                   a.run.complete ? "complete" : "incomplete", build_footer(a));
   return m;
 }
 

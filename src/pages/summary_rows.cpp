@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "pierflow/pages/pages.hpp"
+#include "pierflow/version.hpp"
 
 namespace pierflow::pages {
 
@@ -23,6 +25,45 @@ std::string settle_margin_text(const assess::LoadFigures& L) {
   if (!L.settle_marginal) return m;
   return m + (L.settled ? ": marginal, a perturbed run may not settle"
                         : ": marginal, a perturbed run may settle");
+}
+
+std::string verdict_summary(const assess::Verdict& v) {
+  const std::string unchecked =
+      v.not_checked.empty() ? "" : fmt::format("; {} not checked", v.not_checked.size());
+  switch (v.outcome) {
+    case assess::Outcome::fail: {
+      std::vector<std::string> names;
+      for (const assess::CheckResult& c : v.failing) names.push_back(c.check + " of " + c.pier);
+      return fmt::format("fail: {} of {} checks fail{} ({}){}", v.failing.size(),
+                         v.failing.size() + v.passing.size(), v.failing.size() == 1 ? "s" : "",
+                         fmt::join(names, ", "), unchecked);
+    }
+    case assess::Outcome::pass:
+      return fmt::format("pass: {} check{} pass{}{}", v.passing.size(),
+                         v.passing.size() == 1 ? "" : "s", v.passing.size() == 1 ? "es" : "",
+                         unchecked);
+    case assess::Outcome::not_assessed:
+      break;
+  }
+  return "not assessed: " + v.why;
+}
+
+std::string check_text(const assess::CheckResult& c) {
+  std::string text = fmt::format("{}, {}: {}", c.check, c.pier, c.figures);
+  if (!c.to_pass.empty()) text += "; to pass: " + c.to_pass;
+  return text;
+}
+
+std::string check_text(const assess::NotChecked& c) {
+  return c.check == "pier" ? fmt::format("{}: {}", c.pier, c.why)
+                           : fmt::format("{}, {}: {}", c.check, c.pier, c.why);
+}
+
+std::string build_footer(const assess::Assessment& a) {
+  const std::string report = build_text();
+  const std::string run = recorded_build_text(a.run.build);
+  return run == report ? "assessed and run by " + report
+                       : fmt::format("assessed by {}; run by {}", report, run);
 }
 
 namespace detail {
@@ -61,7 +102,19 @@ std::vector<Row> key_rows(const assess::Assessment& a) {
   const bool face = p.load_component == "impact face";
   const std::string no_face = "- (" + f.unavailable_reason + ")";
   std::vector<Row> rows;
+  rows.push_back({"verdict", a.verdict.outcome == assess::Outcome::not_assessed
+                                 ? std::string("not assessed (below: why)")
+                                 : verdict_summary(a.verdict)});
+  rows.push_back({"flow reached the pier",
+                  p.reach.reached ? fmt::format("yes, from t = {:.3g} s", p.loads.arrival_time_s)
+                                  : "no: " + p.reach.why});
   auto load_rows = [&](const std::string& what, const assess::LoadFigures& L, bool known) {
+    if (!p.reach.reached) {  // no load for a pier the flow did not reach
+      for (const char* r : {"peak load", "static load", "dynamic amplification"}) {
+        rows.push_back({fmt::format("{}, {}", r, what), "- (not assessed)"});
+      }
+      return;
+    }
     if (!known) {
       for (const char* r : {"peak load", "static load", "dynamic amplification"}) {
         rows.push_back(
@@ -80,7 +133,7 @@ std::vector<Row> key_rows(const assess::Assessment& a) {
   };
   load_rows("impact face", p.loads, face);
   load_rows("whole pier (net)", p.net_loads, true);
-  if (f.available) {
+  if (f.available && p.reach.reached) {
     rows.push_back({"base shear: peak / static",
                     fmt::format("{} at t = {:.3g} s / {}", format_force(f.shear_peak_N),
                                 f.shear_peak_time_s, format_force(f.shear_static_N))});

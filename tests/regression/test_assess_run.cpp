@@ -81,7 +81,19 @@ void expect_keys(const json& j, std::initializer_list<const char*> keys, const c
 TEST_F(Assessed, SummaryHasEveryAssessmentKey) {
   const json s = report::read_json_file(run_dir() / "summary.json");
   // The run's own keys are kept.
-  expect_keys(s, {"site", "material", "run", "effects", "piers", "outputs", "pass_times_s"}, "");
+  expect_keys(
+      s, {"pierflow", "site", "material", "run", "effects", "piers", "outputs", "pass_times_s"},
+      "");
+  // The verdict comes from the checks of the rule table; the flow reached the pier.
+  expect_keys(s["verdict"], {"outcome", "why", "failing", "passing", "not_checked", "rules"},
+              "verdict");
+  const std::set<std::string> outcomes{"pass", "fail"};
+  EXPECT_TRUE(outcomes.count(s["verdict"]["outcome"].get<std::string>())) << s["verdict"];
+  EXPECT_FALSE(s["verdict"]["passing"].empty() && s["verdict"]["failing"].empty());
+  EXPECT_EQ(s["reach"]["reached"], true);
+  EXPECT_GT(s["reach"]["largest_load_N"].get<double>(), s["reach"]["threshold_N"].get<double>());
+  EXPECT_EQ(s["assessment"]["pierflow"], s["pierflow"]);
+  EXPECT_EQ(s["assessment"]["piers"][0]["reached"], true);
   expect_keys(s["loads"],
               {"peak_N", "peak_raw_N", "peak_time_s", "static_N", "settled", "amplification",
                "filter", "static_window", "settle_criteria", "not_settled_reasons"},
@@ -204,6 +216,47 @@ TEST_F(Assessed, AssessRewritesTheSummaryInPlace) {
   EXPECT_NE(report::read_file(root() / "stderr.txt").find("another pierflow process is writing"),
             std::string::npos);
   EXPECT_EQ(report::read_json_file(dir / "summary.json"), again);
+}
+
+// The verdict of the same run with bridge data in its site file: a deck too low for deposit,
+// run-up and freeboard fails it, shown first in red with what it would take to pass; a deck high
+// enough passes that check. (The tiny tank's deposit, three times its approach depth, fails
+// another check either way.)
+TEST_F(Assessed, ADeckTooLowFailsTheVerdict) {
+  const fs::path original_dir = run_dir();  // made first: it sets root()
+  const fs::path copy = root() / "tiny-bridge";
+  fs::remove_all(copy);
+  fs::copy(original_dir, copy, fs::copy_options::recursive);
+  const std::string site = report::read_file(copy / "site.yaml");
+  report::write_file_atomic(copy / "site.yaml", site + "bridge: {deck_clearance_m: 0.05}\n");
+  ASSERT_EQ(program(root(), "assess tiny-bridge"), 0) << report::read_file(root() / "stderr.txt");
+  const json s = report::read_json_file(copy / "summary.json");
+  EXPECT_EQ(s["verdict"]["outcome"], "fail");
+  json c;
+  for (const json& f : s["verdict"]["failing"]) {
+    if (f["check"] == "clearance") c = f;
+  }
+  ASSERT_TRUE(c.is_object()) << s["verdict"];
+  EXPECT_EQ(c["rule"], "clearance-short");
+  EXPECT_EQ(c["figures"].get<std::string>().rfind("clearance 0.05 m against ", 0), 0u) << c;
+  EXPECT_EQ(c["to_pass"].get<std::string>().rfind("raise the deck soffit by ", 0), 0u) << c;
+  const std::string out = report::read_file(root() / "stdout.txt");
+  EXPECT_NE(out.find("verdict:       FAIL: "), std::string::npos) << out;
+  EXPECT_NE(out.find("    FAIL clearance, pier1: clearance 0.05 m against "), std::string::npos);
+  const std::string html = report::read_file(copy / "report.html");
+  EXPECT_NE(html.find("<div class=\"verdict verdict-fail\">"), std::string::npos);
+  EXPECT_NE(html.find("<li class=\"check-fail\"><b>FAIL</b> clearance, pier1"), std::string::npos);
+  EXPECT_LT(html.find("Verdict: fail"), html.find("Peak load"));  // at the top
+  EXPECT_NE(report::read_file(copy / "report.md").find("* **FAIL** clearance, pier1"),
+            std::string::npos);
+  report::write_file_atomic(copy / "site.yaml", site + "bridge: {deck_clearance_m: 50}\n");
+  ASSERT_EQ(program(root(), "assess tiny-bridge"), 0);
+  const json ok = report::read_json_file(copy / "summary.json");
+  for (const json& f : ok["verdict"]["failing"]) EXPECT_NE(f["check"], "clearance") << f;
+  bool clearance_passes = false;
+  for (const json& p : ok["verdict"]["passing"]) clearance_passes |= p["check"] == "clearance";
+  EXPECT_TRUE(clearance_passes) << ok["verdict"];
+  fs::remove_all(copy);
 }
 
 TEST_F(Assessed, ReadsDepositGridsNumberedPastFiveDigits) {

@@ -228,13 +228,13 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   EXPECT_EQ(run_program("run --resume empty", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("holds no checkpoint.bin"),
             std::string::npos);
-  // A complete run.
-  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out done", scratch), 0);
+  // A complete run (not assessed: 0.01 s is too short for the flow to reach the pier).
+  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out done", scratch), 4);
   EXPECT_EQ(run_program("run --resume done", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("the run is complete"),
             std::string::npos);
   // A damaged checkpoint: nothing of the run directory changes.
-  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 0);
+  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 4);
   report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
                             "pierflow run checkpoint 3\ngarbage that is not a checkpoint");
   const std::string summary = report::read_file(scratch / "damaged" / "summary.json");

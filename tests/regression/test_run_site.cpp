@@ -301,19 +301,70 @@ TEST(Program, BadSiteGivesItsDiagnosticsAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// 0.1 s of the tiny tank: the run completes, but the front (about 0.19 s from the pier) has not
+// reached it, so the pier is not assessed: said first, with why and the front's arrival; no load,
+// risk level or recommendation; exit code 4.
 TEST(Program, RunsASiteAndSaysWhereTheResultsAre) {
   report::test::ScratchDir scratch;
   const fs::path out = scratch / "run";
-  EXPECT_EQ(run_program("run '" + kSite.string() + "' --duration 0.02 --threads 1 --out '" +
+  EXPECT_EQ(run_program("run '" + kSite.string() + "' --duration 0.1 --threads 1 --out '" +
                             out.string() + "'",
                         scratch),
-            0);
+            4);
   const std::string text = report::read_file(scratch / "stdout.txt");
   EXPECT_NE(text.find("particles: "), std::string::npos) << text;
   EXPECT_NE(text.find("summary: " + (out / "summary.json").string()), std::string::npos) << text;
-  EXPECT_EQ(report::read_json_file(out / "summary.json")["run"]["complete"], true);
+  EXPECT_NE(text.find("verdict:       NOT ASSESSED: the flow did not reach the pier"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("blockage risk: not assessed"), std::string::npos) << text;
+  EXPECT_EQ(text.find("peak load:"), std::string::npos) << text;
+  const nlohmann::json s = report::read_json_file(out / "summary.json");
+  EXPECT_EQ(s["run"]["complete"], true);
+  EXPECT_EQ(s["verdict"]["outcome"], "not assessed");
+  EXPECT_TRUE(s["verdict"]["failing"].empty());
+  EXPECT_TRUE(s["verdict"]["passing"].empty());
+  EXPECT_EQ(s["reach"]["reached"], false);
+  EXPECT_EQ(s["risk"]["blockage"], "not assessed");
+  EXPECT_TRUE(s["recommendations"].empty());
+  // the front still advanced: its arrival is estimated, after the end of the run
+  ASSERT_TRUE(s["reach"]["estimated_arrival_s"].is_number()) << s["reach"];
+  EXPECT_GT(s["reach"]["estimated_arrival_s"].get<double>(), 0.1);
+  EXPECT_NE(s["verdict"]["why"].get<std::string>().find("would arrive at about t ="),
+            std::string::npos);
+  const std::string html = report::read_file(out / "report.html");
+  EXPECT_NE(html.find("<h2>Verdict: not assessed</h2>"), std::string::npos);
+  EXPECT_NE(report::read_file(out / "report.md").find("## Verdict: not assessed"),
+            std::string::npos);
+  const std::string err = report::read_file(scratch / "stderr.txt");
+  EXPECT_NE(err.find("pierflow: not assessed: "), std::string::npos) << err;
   // Not a terminal: plain progress lines, the last one at the end of the run.
-  EXPECT_NE(report::read_file(scratch / "stderr.txt").find("100.0 %"), std::string::npos);
+  EXPECT_NE(err.find("100.0 %"), std::string::npos);
+}
+
+// --version: the version, the commit and its date; the same build in the run's files.
+TEST(Program, PrintsItsVersionAndRecordsIt) {
+  report::test::ScratchDir scratch;
+  ASSERT_EQ(run_program("--version", scratch), 0);
+  const std::string text = report::read_file(scratch / "stdout.txt");
+  EXPECT_EQ(text.rfind("pierflow ", 0), 0u) << text;
+  EXPECT_NE(text.find("\ncommit: "), std::string::npos) << text;
+  const bool git = text.find("commit: unknown") == std::string::npos;
+  if (git) {
+    EXPECT_NE(text.find("\ndate: "), std::string::npos) << text;
+  }
+  const fs::path out = scratch / "run";
+  run_program(
+      "run '" + kSite.string() + "' --duration 0.002 --threads 1 --out '" + out.string() + "'",
+      scratch);
+  const nlohmann::json s = report::read_json_file(out / "summary.json");
+  const nlohmann::json p = report::read_json_file(out / "parameters.json");
+  const std::string commit = s["pierflow"]["commit"].get<std::string>();
+  EXPECT_NE(text.find("commit: " + commit), std::string::npos) << text;
+  EXPECT_EQ(p["pierflow"], s["pierflow"]);
+  EXPECT_EQ(s["assessment"]["pierflow"], s["pierflow"]);
+  EXPECT_NE(report::read_file(out / "report.html").find(commit.substr(0, 12)), std::string::npos);
+  EXPECT_NE(report::read_file(out / "report.md").find(commit.substr(0, 12)), std::string::npos);
 }
 
 TEST(Program, BadOptionIsBadInput) {

@@ -29,6 +29,8 @@ pierflow_add_test(NAME test_assess_loads LABEL unit SOURCES test_assess_loads.cp
 pierflow_add_test(NAME test_assess_pier_loads LABEL unit SOURCES test_assess_pier_loads.cpp LIBS pierflow_assess)
 pierflow_add_test(NAME test_assess_vacuum LABEL unit SOURCES test_assess_vacuum.cpp LIBS pierflow_assess)
 pierflow_add_test(NAME test_assess_rules LABEL unit SOURCES test_assess_rules.cpp LIBS pierflow_assess)
+pierflow_add_test(NAME test_assess_reach LABEL unit SOURCES test_assess_reach.cpp LIBS pierflow_assess)
+pierflow_add_test(NAME test_assess_verdict LABEL unit SOURCES test_assess_verdict.cpp LIBS pierflow_assess)
 pierflow_add_test(NAME test_version LABEL unit SOURCES test_version.cpp LIBS pierflow_version)
 target_compile_definitions(test_version PRIVATE PIERFLOW_PROJECT_VERSION="${PROJECT_VERSION}")
 pierflow_add_test(NAME test_report_svg LABEL unit SOURCES test_report_svg.cpp LIBS pierflow_report)

@@ -51,6 +51,19 @@ TEST(AppRun, ExitCodes) {
   EXPECT_EQ(app::exit_code(app::RunStatus::unstable), 3);
   EXPECT_EQ(app::exit_code(app::RunStatus::interrupted), 130);
   EXPECT_EQ(app::kExitBadInput, 2);
+  // A completed run is judged by its verdict: not assessed is a code of its own.
+  app::RunOutcome o;
+  o.status = app::RunStatus::complete;
+  EXPECT_EQ(app::exit_code(o), 0);  // a scene without piers
+  for (const auto outcome : {assess::Outcome::pass, assess::Outcome::fail}) {
+    o.verdict = outcome;
+    EXPECT_EQ(app::exit_code(o), 0);
+  }
+  o.verdict = assess::Outcome::not_assessed;
+  EXPECT_EQ(app::exit_code(o), 4);
+  EXPECT_EQ(app::kExitNotAssessed, 4);
+  o.status = app::RunStatus::interrupted;
+  EXPECT_EQ(app::exit_code(o), 130);
 }
 
 TEST(AppRun, FormatsDurations) {

@@ -223,3 +223,25 @@ TEST(Loads, PassingDebrisOverAnEmptyPierIsASettledZero) {
   EXPECT_GT(*empty.settle_margin, 1.0);
   EXPECT_FALSE(struck(20.0).settled);
 }
+
+// A few particles brushing the pier give a force that is not zero but stays below the reach
+// threshold: contact, not reached, and nothing but the peak is given; above it the record is
+// assessed as before.
+TEST(Loads, ABrushBelowTheReachThresholdIsNotReached) {
+  const Series s = impact(3.0, 1.0, 1.5, 0.4, 0.05, 0.0);
+  const LoadFigures below = assess_loads(s.t, s.f, s.v, kRate, LowPassFilter{}, {}, 1.0);
+  EXPECT_TRUE(below.contact);
+  EXPECT_FALSE(below.reached);
+  EXPECT_EQ(below.reach_threshold_N, 1.0);
+  EXPECT_GT(below.peak_N, 0.0);
+  EXPECT_LT(below.peak_N, 1.0);
+  EXPECT_FALSE(below.static_N);
+  EXPECT_EQ(below.approach_velocity_m_s, 0.0);
+  ASSERT_FALSE(below.not_settled_reasons.empty());
+  EXPECT_NE(below.not_settled_reasons.front().find("did not reach the pier"), std::string::npos);
+  const LoadFigures above = assess_loads(s.t, s.f, s.v, kRate, LowPassFilter{}, {}, 0.1);
+  EXPECT_TRUE(above.reached);
+  EXPECT_GT(above.approach_velocity_m_s, 0.0);
+  // without a threshold any contact counts, as before
+  EXPECT_TRUE(run(s).reached);
+}

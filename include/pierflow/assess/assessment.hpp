@@ -20,9 +20,11 @@
 
 #include "pierflow/assess/footprint.hpp"
 #include "pierflow/assess/loads.hpp"
+#include "pierflow/assess/reach.hpp"
 #include "pierflow/assess/rules.hpp"
 #include "pierflow/assess/signal.hpp"
 #include "pierflow/assess/vacuum_zone.hpp"
+#include "pierflow/assess/verdict.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/report/grid.hpp"
 
@@ -53,6 +55,8 @@ struct SeriesPierLayout {
 
 struct RunRecord {
   std::filesystem::path dir;
+  // The pierflow that ran it (summary.json `pierflow`; null for a run of a pierflow before it).
+  nlohmann::json build;
   std::string site_name, scene_type, resolution;
   bool complete = false;
   std::string stopped;  // how an incomplete run ended
@@ -166,6 +170,7 @@ struct PierAssessment {
   std::vector<double> t_s, force_N, net_force_N, v_m_s;  // raw: of `loads`, of `net_loads`
   LoadFigures loads;
   LoadFigures net_loads;
+  Reach reach;  // whether the flow reached the pier within the run, and if not, why
   PierLoadFigures pier_loads;
   FlowAtPier flow;
   std::vector<CrossCheck> cross_checks;
@@ -184,6 +189,8 @@ struct Assessment {
   RunRecord run;
   std::vector<PierAssessment> piers;
   std::size_t governing = 0;
+  std::vector<FrontSample> front;  // the fluid front on every snapshot
+  Verdict verdict;                 // pass, fail or not assessed, over every pier
   std::vector<std::string> warnings;
 
   const PierAssessment& main() const { return piers.at(governing); }
@@ -192,8 +199,9 @@ struct Assessment {
 // Throws RunDirError when the run has no pier (nothing to assess) or a file is unusable.
 Assessment assess_run(RunRecord run, const Settings& settings = {});
 
-// The new summary.json keys: loads, net_loads, pier_loads, cross_checks, vacuum_zone, deposit,
-// regime, risk, recommendations, and `assessment` (what was assessed and how).
+// The new summary.json keys: verdict, reach, loads, net_loads, pier_loads, cross_checks,
+// vacuum_zone, deposit, regime, risk, recommendations, and `assessment` (what was assessed, how,
+// and by which pierflow).
 nlohmann::json assessment_json(const Assessment& a);
 
 // Adds the keys to the run's summary.json (keeping every other key) and rewrites it atomically.

@@ -40,7 +40,11 @@ struct SettleCriteria {
 inline constexpr double kSettleMarginCap = 1000.0;
 
 struct LoadFigures {
-  bool reached = false;         // the flow reached the pier (some non-zero force)
+  bool contact = false;  // some sample's force is not zero (fluid within the kernel support)
+  // The flow reached the pier: contact, and the filtered force rose to the reach threshold
+  // (reach.hpp; 0 = any contact). Without it only the peak figures are given.
+  bool reached = false;
+  double reach_threshold_N = 0.0;
   double arrival_time_s = 0.0;  // first sample with a non-zero force
   std::size_t arrival_index = 0;
   // Peak: maximum of the filtered streamwise force, and of the raw one.
@@ -74,9 +78,11 @@ struct LoadFigures {
 };
 
 // `t_s`, `fx_N` and `v_m_s` hold one value per sample (v may be nan where no fluid is near).
+// The flow counts as having reached the pier once the filtered force rises to `reach_N` (and
+// some sample is not zero); below it the figures stop at the peak and `reached` is false.
 // Throws std::invalid_argument for mismatched or empty series.
 LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx_N,
                          std::span<const double> v_m_s, double rate_Hz, const LowPassFilter& filter,
-                         const SettleCriteria& criteria);
+                         const SettleCriteria& criteria, double reach_N = 0.0);
 
 }  // namespace pierflow::assess

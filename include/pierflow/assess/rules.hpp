@@ -92,7 +92,8 @@ struct Finding {
 };
 
 struct RiskAssessment {
-  std::string blockage;  // low | medium | high
+  // low | medium | high; "not assessed" where the flow did not reach the pier
+  std::string blockage;
   int points = 0;
   std::vector<Finding> reasons;          // the blockage rules that triggered
   std::vector<Finding> recommendations;  // clearance, foundation and protection rules

@@ -46,8 +46,10 @@ struct BatchEntry {
   std::string site_file;                           // as given
   std::string site_name;                           // empty when the site could not be read
   std::filesystem::path run_dir;                   // relative to the index
-  std::string status;                              // complete | failed | ...
-  std::string error;                               // why it failed
+  std::string status;                              // complete | not assessed | failed | ...
+  std::string error;                               // why it failed, or was not assessed
+  std::string verdict;                             // pass | fail | not assessed; "" without one
+  std::vector<std::string> failing;                // the failing checks, "check, pier"
   std::optional<double> peak_N, static_N;          // on the impact face (format 1: net)
   std::optional<double> net_peak_N, net_static_N;  // on the whole pier
   std::optional<double> moment_peak_N_m;           // overturning moment about the base
@@ -59,6 +61,17 @@ void write_batch_index(const std::vector<BatchEntry>& entries, const std::string
 
 // "1.23 kN" or "456 N"; "-" for no value.
 std::string format_force(std::optional<double> N);
+
+// The verdict in one line: "fail: 1 of 3 checks fails (clearance of pier1); 2 not checked",
+// "pass: 3 checks pass; 2 not checked", "not assessed: <why>".
+std::string verdict_summary(const assess::Verdict& v);
+// One check: "clearance, pier1: clearance 2.00 m against 3.36 m required", with "; to pass: ..."
+// for a failing one.
+std::string check_text(const assess::CheckResult& c);
+std::string check_text(const assess::NotChecked& c);
+
+// "report: pierflow 0.1.0, commit ... ; run: pierflow ..." (the footer of every page).
+std::string build_footer(const assess::Assessment& a);
 
 // How firmly a load record passes or fails the settle test (docs/assessment.md §1): "settle
 // margin 13", or for a marginal verdict "settle margin 1.3: marginal, a perturbed run may not
