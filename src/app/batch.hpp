@@ -28,15 +28,16 @@ struct BatchRequest {
   std::vector<std::filesystem::path> sites;
   std::filesystem::path out_dir;
   std::optional<Shard> shard;
-  RunRequest overrides;  // preset, dx, duration, closure, artificial viscosity, threads
+  RunRequest overrides;  // preset, dx, duration, closure, artificial viscosity, threads, force
 };
 
 // Runs and assesses every site of the shard into out_dir/<site>-<resolution>/ and writes
 // out_dir/index.html (index-<i>-of-<n>.html for a shard). Sites whose site.name another site
 // of the batch shares are refused (bad input) before they run, in every shard, so that no run
 // directory is written twice. Returns the exit code: 0 when every site completed and was
-// assessed, else the first non-zero code of a site (130 when an interruption left sites not
-// run).
+// assessed, else the first non-zero code of a site (4 for one the flow did not reach, 2 for a
+// site refused, such as one whose run directory holds a completed run without
+// overrides.force; 130 when an interruption left sites not run).
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal);
 

@@ -23,6 +23,7 @@ struct BatchOptions {
   std::string out, shard, preset, closure;
   double dx_m = 0.0, duration_s = 0.0, alpha = 0.0;
   int threads = 0;
+  bool force = false;
   CLI::Option *shard_option = nullptr, *preset_option = nullptr, *dx_option = nullptr,
               *duration_option = nullptr, *closure_option = nullptr, *alpha_option = nullptr;
 };
@@ -51,6 +52,7 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
                                     "Monaghan alpha in [0, 1] for every site, 0 = off")
                         ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  cmd->add_flag("--force", o->force, "replace the completed runs of the sites in DIR");
   cmd->callback([o, &exit_code] {
     exit_code = run_command_body<InputError>([&] {
       BatchRequest request;
@@ -67,6 +69,7 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       if (*o->closure_option) request.overrides.closure = parse_closure(o->closure, "--closure");
       if (*o->alpha_option) request.overrides.artificial_viscosity_alpha = o->alpha;
       request.overrides.threads = o->threads;
+      request.overrides.force = o->force;
       struct sigaction action {};
       action.sa_handler = on_batch_stop;
       sigemptyset(&action.sa_mask);

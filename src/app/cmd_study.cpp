@@ -114,6 +114,7 @@ Subcommand register_study_command(CLI::App& cli) {
   study->add_option("--threads", o->request.threads, "OpenMP threads")->check(CLI::PositiveNumber);
   study->add_option("--out", o->out_dir, "study directory, one run directory per rung inside")
       ->required();
+  study->add_flag("--force", o->request.force, "replace the completed runs of an earlier study");
   return {study, [=] {
             if (*duration) o->request.duration_s = o->duration_s;
             return run_guarded([&] { return run_study_command(*o); });

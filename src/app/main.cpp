@@ -57,7 +57,10 @@ int report_outcome(const app::RunOutcome& outcome) {
       break;
   }
   fmt::print("results: {}\nsummary: {}\n", outcome.run_dir.string(), outcome.summary_path.string());
-  return app::exit_code(outcome.status);
+  if (outcome.verdict == assess::Outcome::not_assessed) {
+    fmt::print(std::cerr, "pierflow: not assessed: {}\n", outcome.verdict_why);
+  }
+  return app::exit_code(outcome);
 }
 
 int run_command(const app::RunRequest& request, const std::string& resume_dir) {
@@ -155,7 +158,8 @@ int main(int argc, char** argv) {
       "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");
   run->add_option("--resume", resume_dir, "continue the stopped run in RUN_DIR from its checkpoint")
       ->excludes(site_option, preset_option, dx_option, duration_option, closure_option,
-                 alpha_option, out_option, eta_max_option, viscous_option, tolerance_option);
+                 alpha_option, out_option, eta_max_option, viscous_option, tolerance_option,
+                 force_option);
   run->callback([&] {
     if (site_file.empty() && resume_dir.empty()) throw CLI::RequiredError("SITE or --resume");
   });

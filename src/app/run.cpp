@@ -41,12 +41,12 @@ using nlohmann::json;
 namespace {
 
 // What the run directory holds; a directory with a summary.json is a previous run whose files
-// these are, and only these are replaced.
+// these are, and only these are replaced, the reports first.
 constexpr const char* kRunFiles[] = {
-    "site.yaml",          "parameters.json", "summary.json",         "series.csv",
-    "series.csv.partial", "snapshots.pvd",   pages::kReportFiles[0], pages::kReportFiles[1],
-    "checkpoint.bin"};
-constexpr const char* kRunDirs[] = {"snapshots", "deposit", pages::kFiguresDir};
+    pages::kReportFiles[0], pages::kReportFiles[1], "site.yaml",
+    "parameters.json",      "summary.json",         "series.csv",
+    "series.csv.partial",   "snapshots.pvd",        "checkpoint.bin"};
+constexpr const char* kRunDirs[] = {pages::kFiguresDir, "snapshots", "deposit"};
 
 std::string resolution_label(const site::Simulation& simulation) {
   if (simulation.dx_from_preset) return std::string(site::to_string(simulation.preset));
@@ -244,9 +244,10 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   out.flush();
 }
 
-// Removes the files of a previous run from `dir`, or creates it. Throws InputError when `dir`
-// is something else.
-void prepare_run_dir(const fs::path& dir, std::ostream* out) {
+// Removes the files of a previous run from `dir`, or creates it. Throws InputError, with
+// nothing changed, when `dir` is something else, or holds a completed run and `force` is not
+// given.
+void prepare_run_dir(const fs::path& dir, bool force, std::ostream* out) {
   if (!fs::exists(dir)) {
     fs::create_directories(dir);
     return;
@@ -261,9 +262,24 @@ void prepare_run_dir(const fs::path& dir, std::ostream* out) {
         "another --out",
         dir.string()));
   }
-  if (out) fmt::print(*out, "replacing the previous run in {}\n", dir.string());
-  for (const char* name : kRunDirs) fs::remove_all(dir / name);
+  const bool complete = holds_completed_run(dir);
+  if (complete && !force) {
+    throw InputError(fmt::format(
+        "{}: holds a completed run; it is kept. --force replaces it (its files are removed "
+        "first), or give another --out",
+        dir.string()));
+  }
+  if (out) {
+    fmt::print(*out, "replacing the previous {}run in {}\n", complete ? "completed " : "",
+               dir.string());
+  }
+  // The summary goes first, atomically: stopped part way through (a kill), the directory holds
+  // no run that reads as complete, and the next run replaces it without --force.
+  report::write_json_file(
+      dir / "summary.json",
+      {{"pierflow", build_json()}, {"run", {{"complete", false}, {"stopped", "replaced"}}}});
   for (const char* name : kRunFiles) fs::remove(dir / name);
+  for (const char* name : kRunDirs) fs::remove_all(dir / name);
 }
 
 // Removes the reports of an assessment (report.html, report.md, figures/) from a run directory.
@@ -367,6 +383,17 @@ std::vector<std::string> series_comments(const PreparedRun& run) {
 }
 
 }  // namespace
+
+bool holds_completed_run(const fs::path& dir) {
+  if (!fs::is_regular_file(dir / "summary.json")) return false;
+  try {
+    const json summary = report::read_json_file(dir / "summary.json");
+    const json* run = summary.contains("run") ? &summary["run"] : nullptr;
+    return run && run->is_object() && run->value("complete", false) == true;
+  } catch (const std::exception&) {
+    return false;  // unreadable: a run that never finished writing its summary
+  }
+}
 
 int exit_code(const RunOutcome& outcome) {
   if (outcome.status == RunStatus::complete && outcome.verdict == assess::Outcome::not_assessed) {
@@ -550,7 +577,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       }
       clean_for_resume(run.run_dir, resume->snapshots.written.size());
     } else {
-      prepare_run_dir(run.run_dir, control.out);
+      prepare_run_dir(run.run_dir, run.request.force, control.out);
     }
     if (!lock) lock.emplace(run.run_dir);
   } catch (const fs::filesystem_error& e) {

@@ -61,6 +61,8 @@ struct RunRequest {
   // Wall-clock minutes between checkpoints; 0 = none (a signal still writes one). Default
   // kDefaultCheckpointInterval_min.
   std::optional<double> checkpoint_interval_min;
+  // Replace a completed run in the run directory (--force); without it one is refused.
+  bool force = false;
 };
 
 inline constexpr double kDefaultCheckpointInterval_min = 10.0;
@@ -144,9 +146,13 @@ int exit_code(RunStatus status);
 // exit_code(status), and kExitNotAssessed for a completed run whose verdict is not assessed.
 int exit_code(const RunOutcome& outcome);
 
+// True when `dir` holds a completed run: its summary.json says `run.complete: true`.
+bool holds_completed_run(const std::filesystem::path& dir);
+
 // Builds the solver, prints the plan, creates the run directory and runs to the duration (or
 // until stopped). Throws InputError (before anything is written) when the run directory cannot
-// be used or the scene is rejected by the solver. Once the run directory exists every outcome
+// be used (not a run directory, locked, or holding a completed run without request.force) or
+// the scene is rejected by the solver. Once the run directory exists every outcome
 // is returned, with summary.json saying how the run ended.
 RunOutcome execute_run(const PreparedRun& prepared, const RunControl& control);
 

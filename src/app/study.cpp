@@ -141,6 +141,7 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
             r.duration_s = study.duration_s;
             r.threads = study.threads;
             r.out_dir = study.out_dir / rung_label(study, r);
+            r.force = study.force;
             rungs.push_back(r);
           }
           }
@@ -205,6 +206,13 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     }
     table.site = prepared.site.name;
     table.duration_s = prepared.site.simulation.duration_s;
+    // a rung's completed run is refused before any rung runs, not when its turn comes
+    if (!request.force && holds_completed_run(*r.out_dir)) {
+      throw InputError(fmt::format(
+          "{}: holds a completed run of an earlier study; it is kept. --force replaces the "
+          "study's runs, or give another --out",
+          r.out_dir->string()));
+    }
   }
   table.figures = source.figures();
   fs::create_directories(dir);

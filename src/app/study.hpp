@@ -28,6 +28,7 @@ struct StudyRequest {
   std::optional<double> duration_s;
   int threads = 0;
   std::filesystem::path out_dir;
+  bool force = false;  // replace the completed runs of the rungs (refused without it)
 };
 
 // One finished (or failed) rung.

@@ -253,8 +253,9 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
               std::string::npos);
     EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
   }
-  // --resume takes no site and no other override.
+  // --resume takes no site and no other override (--force neither).
   EXPECT_EQ(run_program("run '" + kSite.string() + "' --resume done", scratch), 2);
+  EXPECT_EQ(run_program("run --resume done --force", scratch), 2);
   EXPECT_EQ(run_program("run --resume done --dx 0.02", scratch), 2);
   EXPECT_EQ(run_program("run --resume done --closure on", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("--closure"), std::string::npos);

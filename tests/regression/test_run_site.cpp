@@ -340,6 +340,22 @@ TEST(Program, RunsASiteAndSaysWhereTheResultsAre) {
   EXPECT_NE(err.find("pierflow: not assessed: "), std::string::npos) << err;
   // Not a terminal: plain progress lines, the last one at the end of the run.
   EXPECT_NE(err.find("100.0 %"), std::string::npos);
+  // The completed run is kept: refused without --force, nothing changed; replaced with it.
+  const std::string summary = report::read_file(out / "summary.json");
+  EXPECT_EQ(run_program("run '" + kSite.string() + "' --duration 0.02 --threads 1 --out '" +
+                            out.string() + "'",
+                        scratch),
+            2);
+  EXPECT_NE(report::read_file(scratch / "stderr.txt")
+                .find(out.string() + ": holds a completed run; it is kept. --force replaces it"),
+            std::string::npos)
+      << report::read_file(scratch / "stderr.txt");
+  EXPECT_EQ(report::read_file(out / "summary.json"), summary);
+  EXPECT_EQ(run_program("run '" + kSite.string() + "' --duration 0.02 --threads 1 --force --out '" +
+                            out.string() + "'",
+                        scratch),
+            4);
+  EXPECT_EQ(report::read_json_file(out / "summary.json")["run"]["duration_s"], 0.02);
 }
 
 // --version: the version, the commit and its date; the same build in the run's files.

@@ -33,13 +33,18 @@ app::RunRequest tiny_tank() {
   return request;
 }
 
-// The tiny tank prepared for 0.002 s into `dir`, and run there once.
-app::PreparedRun completed_short_run(const fs::path& dir) {
+// The tiny tank prepared for 0.002 s into `dir`, and run there once (complete, and not
+// assessed: the flow is far from the pier). The run returned replaces a completed run when
+// `force` is given.
+app::PreparedRun completed_short_run(const fs::path& dir, bool force = true) {
   app::RunRequest request = tiny_tank();
   request.out_dir = dir;
   request.duration_s = 0.002;
   app::PreparedRun run = app::prepare_run(request);
-  EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  const app::RunOutcome first = app::execute_run(run, {});
+  EXPECT_EQ(first.status, app::RunStatus::complete);
+  EXPECT_EQ(first.verdict, assess::Outcome::not_assessed);
+  run.request.force = force;
   return run;
 }
 
@@ -266,6 +271,55 @@ TEST(AppRun, ReplacesThePreviousRunOnly) {
   EXPECT_EQ(report::read_json_file(again.summary_path)["run"]["complete"], true);
 }
 
+// A completed run is kept unless --force is given: refused with the directory named, nothing
+// changed; with --force it is replaced. A run that did not complete is replaced without it.
+TEST(AppRun, RefusesToReplaceACompletedRunWithoutForce) {
+  ScratchDir dir;
+  const app::PreparedRun run = completed_short_run(dir.path(), false);
+  const std::string summary = report::read_file(dir / "summary.json");
+  const std::string series = report::read_file(dir / "series.csv");
+  try {
+    app::execute_run(run, {});
+    ADD_FAILURE() << "replaced a completed run without --force";
+  } catch (const app::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(dir.path().string() + ": holds a completed run"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("--force replaces it"), std::string::npos) << what;
+  }
+  EXPECT_EQ(report::read_file(dir / "summary.json"), summary);
+  EXPECT_EQ(report::read_file(dir / "series.csv"), series);
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_TRUE(app::holds_completed_run(dir.path()));
+  app::PreparedRun forced = run;
+  forced.request.force = true;
+  EXPECT_EQ(app::execute_run(forced, {}).status, app::RunStatus::complete);
+  // An interrupted run is no completed one: replaced without --force.
+  std::atomic<int> stop{SIGINT};
+  app::RunControl control;
+  control.stop_signal = &stop;
+  EXPECT_EQ(app::execute_run(forced, control).status, app::RunStatus::interrupted);
+  EXPECT_FALSE(app::holds_completed_run(dir.path()));
+  EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+}
+
+// A replacement stopped part way (here: a file of the run that cannot be removed) leaves no run
+// that reads as complete: the earlier summary is rewritten before anything is removed.
+TEST(AppRun, AReplacementStoppedPartWayLeavesNoCompleteRun) {
+  ScratchDir dir;
+  const app::PreparedRun run = completed_short_run(dir.path());
+  fs::remove(dir / "site.yaml");
+  fs::create_directories(dir / "site.yaml");
+  report::write_file_atomic(dir / "site.yaml" / "in-the-way", "a directory that stays\n");
+  EXPECT_THROW(app::execute_run(run, {}), app::InputError);
+  EXPECT_FALSE(app::holds_completed_run(dir.path()));
+  const nlohmann::json s = report::read_json_file(dir / "summary.json");
+  EXPECT_EQ(s["run"]["complete"], false);
+  EXPECT_EQ(s["run"]["stopped"], "replaced");
+  EXPECT_FALSE(s.contains("verdict"));
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+}
+
 TEST(AppBatch, RefusesSitesThatShareARunDirectoryInEveryShard) {
   ScratchDir dir;
   fs::create_directories(dir / "north");
@@ -338,4 +392,28 @@ TEST(AppRun, OneWriterPerRunDirectory) {
   }
   // released with its holder
   EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+}
+
+// The batch lists a site whose flow did not reach the pier as not assessed, with its own exit
+// code, and keeps a completed run unless --force is given.
+TEST(AppBatch, ASiteNotAssessedIsListedSoAndExitsFour) {
+  ScratchDir dir;
+  app::BatchRequest request;
+  request.sites = {kSite};
+  request.out_dir = dir / "out";
+  request.overrides.duration_s = 0.002;
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitNotAssessed) << err.str();
+  const std::string index = report::read_file(dir / "out" / "index.md");
+  EXPECT_NE(index.find("| not assessed: the flow did not reach the pier"), std::string::npos)
+      << index;
+  EXPECT_NE(index.find("| not assessed | - |"), std::string::npos) << index;  // verdict, no load
+  EXPECT_NE(index.find("[report](tiny-tank-dx0.02/report.html)"), std::string::npos) << index;
+  // again into the same directory: the completed run is kept, the site listed as failed
+  std::ostringstream out2, err2;
+  EXPECT_EQ(app::run_batch(request, out2, err2, nullptr), app::kExitBadInput);
+  EXPECT_NE(err2.str().find("holds a completed run"), std::string::npos) << err2.str();
+  request.overrides.force = true;
+  std::ostringstream out3, err3;
+  EXPECT_EQ(app::run_batch(request, out3, err3, nullptr), app::kExitNotAssessed) << err3.str();
 }
