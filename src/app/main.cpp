@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "pierflow/site/site_error.hpp"
+#include "pierflow/version.hpp"
 #include "progress.hpp"
 #include "run.hpp"
 #include "subcommand.hpp"
@@ -56,7 +57,10 @@ int report_outcome(const app::RunOutcome& outcome) {
       break;
   }
   fmt::print("results: {}\nsummary: {}\n", outcome.run_dir.string(), outcome.summary_path.string());
-  return app::exit_code(outcome.status);
+  if (outcome.verdict == assess::Outcome::not_assessed) {
+    fmt::print(std::cerr, "pierflow: not assessed: {}\n", outcome.verdict_why);
+  }
+  return app::exit_code(outcome);
 }
 
 int run_command(const app::RunRequest& request, const std::string& resume_dir) {
@@ -94,6 +98,10 @@ int main(int argc, char** argv) {
   }
 #endif
   CLI::App cli{"pierflow: debris-flow impact on bridge piers by 3-D weakly-compressible SPH"};
+  std::string version = version_text();
+  version.pop_back();  // CLI11 ends the line
+  cli.set_version_flag("--version", version,
+                       "print the version, the git commit built and its date, and exit");
   cli.require_subcommand(1);
   CLI::App* run = cli.add_subcommand("run", "simulate one site and write its run directory");
   const app::AccuracyCommands accuracy_commands(cli);
@@ -142,12 +150,16 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI::Option* out_option =
       run->add_option("--out", out_dir, "run directory (default: runs/<site>-<preset>)");
+  CLI::Option* force_option =
+      run->add_flag("--force", request.force,
+                    "replace a completed run in the run directory (refused without it)");
   CLI::Option* checkpoint_option = run->add_option(
       "--checkpoint-every", checkpoint_min,
       "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");
   run->add_option("--resume", resume_dir, "continue the stopped run in RUN_DIR from its checkpoint")
       ->excludes(site_option, preset_option, dx_option, duration_option, closure_option,
-                 alpha_option, out_option, eta_max_option, viscous_option, tolerance_option);
+                 alpha_option, out_option, eta_max_option, viscous_option, tolerance_option,
+                 force_option);
   run->callback([&] {
     if (site_file.empty() && resume_dir.empty()) throw CLI::RequiredError("SITE or --resume");
   });

@@ -28,6 +28,7 @@
 #include "pierflow/scene/pier.hpp"
 #include "pierflow/site/resolution.hpp"
 #include "pierflow/sph/solver.hpp"
+#include "pierflow/version.hpp"
 #include "plan.hpp"
 #include "progress.hpp"
 #include "run_dir_lock.hpp"
@@ -40,12 +41,12 @@ using nlohmann::json;
 namespace {
 
 // What the run directory holds; a directory with a summary.json is a previous run whose files
-// these are, and only these are replaced.
+// these are, and only these are replaced, the reports first.
 constexpr const char* kRunFiles[] = {
-    "site.yaml",          "parameters.json", "summary.json",         "series.csv",
-    "series.csv.partial", "snapshots.pvd",   pages::kReportFiles[0], pages::kReportFiles[1],
-    "checkpoint.bin"};
-constexpr const char* kRunDirs[] = {"snapshots", "deposit", pages::kFiguresDir};
+    pages::kReportFiles[0], pages::kReportFiles[1], "site.yaml",
+    "parameters.json",      "summary.json",         "series.csv",
+    "series.csv.partial",   "snapshots.pvd",        "checkpoint.bin"};
+constexpr const char* kRunDirs[] = {pages::kFiguresDir, "snapshots", "deposit"};
 
 std::string resolution_label(const site::Simulation& simulation) {
   if (simulation.dx_from_preset) return std::string(site::to_string(simulation.preset));
@@ -177,6 +178,7 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   const material::DebrisInput& in = run.site.debris;
   const scene::Scene& scene = run.scene;
   const sph::SolverSettings& s = scene.settings;
+  fmt::print(out, "{}\n", build_text());
   fmt::print(out, "pierflow run: site {} ({}), {} scene\n", run.site.name,
              run.request.site_file.string(),
              site::kSceneTypeNames[static_cast<int>(run.site.scene_type())]);
@@ -242,9 +244,10 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   out.flush();
 }
 
-// Removes the files of a previous run from `dir`, or creates it. Throws InputError when `dir`
-// is something else.
-void prepare_run_dir(const fs::path& dir, std::ostream* out) {
+// Removes the files of a previous run from `dir`, or creates it. Throws InputError, with
+// nothing changed, when `dir` is something else, or holds a completed run and `force` is not
+// given.
+void prepare_run_dir(const fs::path& dir, bool force, std::ostream* out) {
   if (!fs::exists(dir)) {
     fs::create_directories(dir);
     return;
@@ -259,9 +262,24 @@ void prepare_run_dir(const fs::path& dir, std::ostream* out) {
         "another --out",
         dir.string()));
   }
-  if (out) fmt::print(*out, "replacing the previous run in {}\n", dir.string());
-  for (const char* name : kRunDirs) fs::remove_all(dir / name);
+  const bool complete = holds_completed_run(dir);
+  if (complete && !force) {
+    throw InputError(fmt::format(
+        "{}: holds a completed run; it is kept. --force replaces it (its files are removed "
+        "first), or give another --out",
+        dir.string()));
+  }
+  if (out) {
+    fmt::print(*out, "replacing the previous {}run in {}\n", complete ? "completed " : "",
+               dir.string());
+  }
+  // The summary goes first, atomically: stopped part way through (a kill), the directory holds
+  // no run that reads as complete, and the next run replaces it without --force.
+  report::write_json_file(
+      dir / "summary.json",
+      {{"pierflow", build_json()}, {"run", {{"complete", false}, {"stopped", "replaced"}}}});
   for (const char* name : kRunFiles) fs::remove(dir / name);
+  for (const char* name : kRunDirs) fs::remove_all(dir / name);
 }
 
 // Removes the reports of an assessment (report.html, report.md, figures/) from a run directory.
@@ -366,6 +384,24 @@ std::vector<std::string> series_comments(const PreparedRun& run) {
 
 }  // namespace
 
+bool holds_completed_run(const fs::path& dir) {
+  if (!fs::is_regular_file(dir / "summary.json")) return false;
+  try {
+    const json summary = report::read_json_file(dir / "summary.json");
+    const json* run = summary.contains("run") ? &summary["run"] : nullptr;
+    return run && run->is_object() && run->value("complete", false) == true;
+  } catch (const std::exception&) {
+    return false;  // unreadable: a run that never finished writing its summary
+  }
+}
+
+int exit_code(const RunOutcome& outcome) {
+  if (outcome.status == RunStatus::complete && outcome.verdict == assess::Outcome::not_assessed) {
+    return kExitNotAssessed;
+  }
+  return exit_code(outcome.status);
+}
+
 int exit_code(RunStatus status) {
   switch (status) {
     case RunStatus::complete:
@@ -408,10 +444,13 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
                                fmt::join(site::kTurbulenceClosureNames, ", ")));
 }
 
-PreparedRun prepare_run(const RunRequest& request) {
+namespace {
+
+// prepare_run(), reading a site file without a `piers` section as `absent` says (site.hpp).
+PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
   PreparedRun run;
   run.request = request;
-  run.site = site::load_site(request.site_file);
+  run.site = site::load_site(request.site_file, absent);
   run.site_text = report::read_file(request.site_file);
   apply_overrides(request, run.site.simulation);
   check_spacing_override(request, run.site);
@@ -424,6 +463,12 @@ PreparedRun prepare_run(const RunRequest& request) {
   run.resolution_label = resolution_label(run.site.simulation);
   run.run_dir = request.out_dir ? *request.out_dir : fs::path("runs") / run_dir_name(run.site);
   return run;
+}
+
+}  // namespace
+
+PreparedRun prepare_run(const RunRequest& request) {
+  return prepare(request, site::AbsentPiers::rejected);
 }
 
 std::string default_run_dir_name(const RunRequest& request) {
@@ -466,7 +511,8 @@ PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides)
   request.site_file = run_dir / "site.yaml";
   if (overrides.threads > 0) request.threads = overrides.threads;
   request.checkpoint_interval_min = overrides.checkpoint_interval_min;
-  PreparedRun run = prepare_run(request);
+  // the run's own copy of its site, read as the pierflow that began the run read it
+  PreparedRun run = prepare(request, site::AbsentPiers::earlier_default);
   if (checkpoint->sampler) {
     // A series begun by an older pierflow has other columns: it cannot be continued.
     const fs::path file = fs::exists(run_dir / "series.csv.partial")
@@ -531,7 +577,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       }
       clean_for_resume(run.run_dir, resume->snapshots.written.size());
     } else {
-      prepare_run_dir(run.run_dir, control.out);
+      prepare_run_dir(run.run_dir, run.request.force, control.out);
     }
     if (!lock) lock.emplace(run.run_dir);
   } catch (const fs::filesystem_error& e) {
@@ -595,6 +641,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                            {"samples", sampler->samples()}, {"piers", pier_loads_json(*sampler)}};
     }
     return json{
+        {"pierflow", build_json()},
         {"site",
          {{"name", run.site.name},
           {"file", run.request.site_file.string()},
@@ -644,7 +691,8 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       report::write_file_atomic(run.run_dir / "site.yaml", run.site_text);
       report::write_json_file(
           run.run_dir / "parameters.json",
-          {{"site",
+          {{"pierflow", build_json()},
+           {"site",
             {{"name", run.site.name},
              {"notes", run.site.notes},
              {"file", run.request.site_file.string()},
@@ -735,7 +783,9 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
   // A completed run ends with its assessment (summary.json keys and the reports).
   if (outcome.status == RunStatus::complete && !scene.piers.empty()) {
     try {
-      assess_directory(run.run_dir, control.out);
+      const assess::Assessment a = assess_directory(run.run_dir, control.out);
+      outcome.verdict = a.verdict.outcome;
+      outcome.verdict_why = a.verdict.why;
     } catch (const std::exception& e) {
       outcome.status = RunStatus::failed;
       outcome.error = fmt::format("the run completed but its assessment failed: {}", e.what());

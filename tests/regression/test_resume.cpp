@@ -228,13 +228,13 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   EXPECT_EQ(run_program("run --resume empty", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("holds no checkpoint.bin"),
             std::string::npos);
-  // A complete run.
-  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out done", scratch), 0);
+  // A complete run (not assessed: 0.01 s is too short for the flow to reach the pier).
+  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out done", scratch), 4);
   EXPECT_EQ(run_program("run --resume done", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("the run is complete"),
             std::string::npos);
   // A damaged checkpoint: nothing of the run directory changes.
-  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 0);
+  ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 4);
   report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
                             "pierflow run checkpoint 3\ngarbage that is not a checkpoint");
   const std::string summary = report::read_file(scratch / "damaged" / "summary.json");
@@ -253,8 +253,9 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
               std::string::npos);
     EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
   }
-  // --resume takes no site and no other override.
+  // --resume takes no site and no other override (--force neither).
   EXPECT_EQ(run_program("run '" + kSite.string() + "' --resume done", scratch), 2);
+  EXPECT_EQ(run_program("run --resume done --force", scratch), 2);
   EXPECT_EQ(run_program("run --resume done --dx 0.02", scratch), 2);
   EXPECT_EQ(run_program("run --resume done --closure on", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("--closure"), std::string::npos);
