@@ -32,6 +32,7 @@
 #include "pierflow/sph/laws.hpp"
 #include "pierflow/sph/neighbour_list.hpp"
 #include "pierflow/sph/solver.hpp"
+#include "pierflow/sph/task_balance.hpp"
 #include "pierflow/sph/time_step.hpp"
 #include "traversal.hpp"
 #include "viscous_solve.hpp"

@@ -18,6 +18,7 @@
 #include "pierflow/sph/cell_grid.hpp"
 #include "pierflow/sph/neighbour_list.hpp"
 #include "pierflow/sph/particles.hpp"
+#include "pierflow/sph/task_balance.hpp"
 
 namespace pierflow::sph::detail {
 
@@ -101,7 +102,7 @@ inline void for_each_in_task(const NeighbourList& L, std::uint32_t t, F& visit) 
 }
 
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
-// of one colour shared among the threads by the pass's balance (neighbour_list.hpp, planned for
+// of one colour shared among the threads by the pass's balance (task_balance.hpp, planned for
 // these lists and the threads of this parallel region), colour by colour, each task once the close
 // tasks of earlier colours it waits for have finished (a thread first runs those of its share that
 // are ready, then the others as they become so); the balance learns what each task took. Must be

@@ -20,6 +20,7 @@
 
 #include "pierflow/sph/neighbour_list.hpp"
 #include "pierflow/sph/particles.hpp"
+#include "pierflow/sph/task_balance.hpp"
 
 namespace pierflow::sph {
 

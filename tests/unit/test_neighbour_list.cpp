@@ -1,7 +1,7 @@
 // The half neighbour lists hold every pair within the radius exactly once, their colour
 // schedule never lets two tasks of one colour write the same particle and makes a task wait for
 // the earlier ones that write its particles, and the threads' shares of a colour cover its tasks
-// once, balanced by measured times (neighbour_list.hpp).
+// once, balanced by measured times (neighbour_list.hpp, task_balance.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pierflow/sph/neighbour_list.hpp"
+#include "pierflow/sph/task_balance.hpp"
 // the pair selection of the solver's passes (a header of the solver's own)
 #include "../../src/sph/traversal.hpp"
 
