@@ -34,7 +34,7 @@
 #include "pierflow/sph/solver.hpp"
 #include "pierflow/sph/task_balance.hpp"
 #include "pierflow/sph/time_step.hpp"
-#include "traversal.hpp"
+#include "pierflow/sph/traversal.hpp"
 #include "viscous_solve.hpp"
 
 namespace pierflow::sph {

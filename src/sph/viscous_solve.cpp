@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-#include "traversal.hpp"
+#include "pierflow/sph/traversal.hpp"
 
 namespace pierflow::sph {
 

@@ -16,8 +16,7 @@
 
 #include "pierflow/sph/neighbour_list.hpp"
 #include "pierflow/sph/task_balance.hpp"
-// the pair selection of the solver's passes (a header of the solver's own)
-#include "../../src/sph/traversal.hpp"
+#include "pierflow/sph/traversal.hpp"
 
 using namespace pierflow::sph;
 
