@@ -8,7 +8,7 @@
 // the same geometry (fluid that left the domain waits, inert, in between), so that a loop visits
 // fluid and wall neighbours separately: wall-wall pairs (which change nothing, both particles
 // being fixed) are never visited, and whether a pair involves a wall is known at compile time.
-// The pair passes (Shepard of the fluid, rates, forces) walk Verlet half lists
+// The pair passes (Shepard of the fluid, strain rate, forces) walk Verlet half lists
 // (neighbour_list.hpp), rebuilt with a re-sort only when a particle has moved half the skin: each
 // pair is evaluated once and its equal and opposite parts go to both particles, in the colour
 // schedule of the lists, so that no two threads add to one particle and every particle receives
@@ -53,8 +53,8 @@ struct Effects {
   static constexpr bool closure = Closure;
   // the viscous term by backward Euler (viscous_solve.hpp) instead of with the other forces
   static constexpr bool implicit = Implicit;
-  // a per-particle effective viscosity from the strain rate (the rates pass)
-  static constexpr bool rates = Yield || Closure;
+  // a per-particle effective viscosity from the strain rate (the strain-rate pass)
+  static constexpr bool strain_rate = Yield || Closure;
 };
 
 using StepFn = void (*)(Solver&);
@@ -65,7 +65,7 @@ struct Solver::Impl {
   Field<double> acc;          // per-fluid accumulators of the pair passes
   std::vector<float> repels;  // 1 for a boundary particle of a repulsive group (eq. 19), else 0
   NeighbourList list;
-  TaskBalance shepard_balance, rates_balance, forces_balance;  // per pass: its costs differ
+  TaskBalance shepard_balance, strain_rate_balance, forces_balance;  // per pass: its costs differ
   // the implicit viscous step: its matrix (assembled by the momentum pass), scratch and balance
   ViscousMatrix viscous_matrix;
   ViscousSolveWork viscous_work;
@@ -112,7 +112,7 @@ inline bool finite_all(double a, double b, double c) {
 
 }  // namespace detail
 
-template <class Shape, class Fx>
+template <class Shape, class EffectsT>
 struct StepKernel {
   // The acceleration of fluid particle i due to particle j (eqs. 15, 17, 19 and the optional
   // terms): one law shared by the momentum pass and the boundary probes (eq. 22), so that the
@@ -146,7 +146,8 @@ struct StepKernel {
       double vx, vy, vz, p_rho2, rho, eta, vol;
     };
     Own own(std::uint32_t i) const {
-      return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], Fx::rates ? eta[i] : eta_b, vol[i]};
+      return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], EffectsT::strain_rate ? eta[i] : eta_b,
+              vol[i]};
     }
 
     // No-slip factor (laws.hpp) of fluid particle i and boundary particle j, x_ij = (dx, dy, dz).
@@ -176,30 +177,30 @@ struct StepKernel {
       const double vdx = dvx * dx + dvy * dy + dvz * dz;
       // isotropic part of sigma_i / rho_i^2 + sigma_j / rho_j^2 (eq. 17)
       double iso = -(o.p_rho2 + p_rho2[j]);
-      if constexpr (Fx::artificial_viscosity)
+      if constexpr (EffectsT::artificial_viscosity)
         iso -= artificial_viscosity(alpha, c0, K.h, vdx, r2, 0.5 * (o.rho + rho[j]));
       const double mf = m * f;
       double kx = mf * iso;  // the acceleration is kx x_ij + kv v_ij
       double kv = 0.0;
-      if constexpr (Fx::viscous) {
+      if constexpr (EffectsT::viscous) {
         // div(2 eta e_dot) / rho by the Morris et al. (1997) pair operator with twice the pair
         // viscosity, 2 eta_b or, where it varies, twice the harmonic mean 4 eta_i eta_j /
         // (eta_i + eta_j) (Cleary & Monaghan 1999; a wall pair takes the fluid's) and, for
         // walls, the no-slip factor: dissipative for every pair (docs/theory.md §2).
         double eta_sum = 2.0 * eta_b;
-        if constexpr (Fx::rates) {
+        if constexpr (EffectsT::strain_rate) {
           if constexpr (Wall) {
             eta_sum = 2.0 * o.eta;
           } else {
             // (0 where both are 0: an eddy viscosity alone at rest)
-            eta_sum = 4.0 * o.eta * eta[j] /
-                      std::max(o.eta + eta[j], std::numeric_limits<double>::min());
+            eta_sum =
+                4.0 * o.eta * eta[j] / std::max(o.eta + eta[j], std::numeric_limits<double>::min());
           }
         }
         kv = mf * eta_sum * r2 / (o.rho * rho[j] * (r2 + eps2));
         if constexpr (Wall) kv *= wall_factor(j, dx, dy, dz);
       }
-      if constexpr (Fx::repulsion && Wall) kx += repels[j] * repulsion_factor(d_r, l0, rij);
+      if constexpr (EffectsT::repulsion && Wall) kx += repels[j] * repulsion_factor(d_r, l0, rij);
       if constexpr (!Viscous) return {kx * dx, kx * dy, kx * dz, f * vdx, kv};
       return {kx * dx + kv * dvx, kx * dy + kv * dvy, kx * dz + kv * dvz, f * vdx, kv};
     }
@@ -210,7 +211,8 @@ struct StepKernel {
     struct Terms {
       double ax[detail::Near::capacity], ay[detail::Near::capacity], az[detail::Near::capacity],
           ci[detail::Near::capacity], cj[detail::Near::capacity];
-      double kv[Fx::implicit ? detail::Near::capacity : 1];  // the implicit step's coefficients
+      double
+          kv[EffectsT::implicit ? detail::Near::capacity : 1];  // the implicit step's coefficients
     };
     // The loop is a function apart: its restrict-qualified parameters tell the compiler that the
     // buffers alias nothing else, and the law comes by value.
@@ -219,11 +221,11 @@ struct StepKernel {
                                         std::uint32_t m, Terms& __restrict out) {
       for (std::uint32_t k = 0; k < m; ++k) {
         const std::uint32_t j = nb.j[k];
-        const Term t =
-            law.template term<Wall, !Fx::implicit>(o, j, nb.dx[k], nb.dy[k], nb.dz[k], nb.r2(k));
+        const Term t = law.template term<Wall, !EffectsT::implicit>(o, j, nb.dx[k], nb.dy[k],
+                                                                    nb.dz[k], nb.r2(k));
         out.ax[k] = t.ax, out.ay[k] = t.ay, out.az[k] = t.az;
         out.ci[k] = law.vol[j] * t.c, out.cj[k] = o.vol * t.c;
-        if constexpr (Fx::implicit) out.kv[k] = t.kv;
+        if constexpr (EffectsT::implicit) out.kv[k] = t.kv;
       }
     }
 
@@ -251,7 +253,7 @@ struct StepKernel {
     }
   }
 
-  static void run(Solver& s) {
+  static void step(Solver& s) {
     ParticleStore& P = s.store_;
     const SolverSettings& st = s.settings_;
     const Kernel<Shape> K(s.h_);
@@ -291,10 +293,12 @@ struct StepKernel {
 
     // 4. strain rate and effective viscosity (eqs. 1-6); a Newtonian run needs no such pass
     const PairLaw law(P, st, K, im.repels.data());
-    double eta_max = Fx::viscous ? st.eta_b_Pa_s : 0.0;
-    if constexpr (Fx::rates) eta_max = rates_pass(P, list, im.rates_balance, law, K, st, im.acc);
+    double eta_max = EffectsT::viscous ? st.eta_b_Pa_s : 0.0;
+    if constexpr (EffectsT::strain_rate)
+      eta_max = strain_rate_pass(P, list, im.strain_rate_balance, law, K, st, im.acc);
     double t4 = omp_get_wtime();
-    if constexpr (Fx::rates) s.times_.rates_s += t4 - t3;  // compiled out without the pass
+    if constexpr (EffectsT::strain_rate)
+      s.times_.rates_s += t4 - t3;  // compiled out without the pass
 
     // 5. continuity (15) and momentum (17)
     forces_pass(P, im, law, K, st);
@@ -325,7 +329,7 @@ struct StepKernel {
         const double dt_f = limits.force_s(std::sqrt(a2max));
         if (dt_f < dt) dt = dt_f, s.dt_limit_ = DtLimit::force;
       }
-      if (!Fx::implicit && eta_max > 0.0) {
+      if (!EffectsT::implicit && eta_max > 0.0) {
         const double dt_v = limits.viscous_s(eta_max);
         if (dt_v < dt) dt = dt_v, s.dt_limit_ = DtLimit::viscous;
       }
@@ -344,7 +348,7 @@ struct StepKernel {
 
     // 7. the implicit viscous step, then the leap-frog kick/drift (eqs. 20-21) with the health
     // check
-    if constexpr (Fx::implicit) {
+    if constexpr (EffectsT::implicit) {
       const double t6 = omp_get_wtime();
       viscous_kick(s, dt);
       s.times_.solve_s += omp_get_wtime() - t6;
@@ -486,23 +490,24 @@ struct StepKernel {
   // scatter multiplies by the volume of j for i and, for a fluid j, by that of i for j. A wall's
   // terms carry its volume and the no-slip factor of its mirrored velocity. SIMD lanes, as
   // PairLaw::terms.
-  struct RatesTerms {
+  struct StrainRateTerms {
     double t[6][detail::Near::capacity];
     double vol_j[detail::Near::capacity];  // V_j of a fluid j (a wall's is in its t)
-    // with a yield stress: W_ij of the wall pairs, for the yield pressure (rates_pass)
-    double w[Fx::yield ? detail::Near::capacity : 1];
+    // with a yield stress: W_ij of the wall pairs, for the yield pressure (strain_rate_pass)
+    double w[EffectsT::yield ? detail::Near::capacity : 1];
   };
   template <bool Wall>
-  [[gnu::noinline]] static void rates_terms(const PairLaw law, const double v_i[3],
-                                            const detail::Near& __restrict nb, std::uint32_t m,
-                                            RatesTerms& __restrict out) {
+  [[gnu::noinline]] static void strain_rate_terms(const PairLaw law, const double v_i[3],
+                                                  const detail::Near& __restrict nb,
+                                                  std::uint32_t m,
+                                                  StrainRateTerms& __restrict out) {
     const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
     for (std::uint32_t k = 0; k < m; ++k) {
       const std::uint32_t j = nb.j[k];
       const double dx = nb.dx[k], dy = nb.dy[k], dz = nb.dz[k];
       const double r = std::sqrt(nb.r2(k));
       double f = law.K.grad_factor(r);
-      if constexpr (Fx::yield && Wall) out.w[k] = law.K.w(r);
+      if constexpr (EffectsT::yield && Wall) out.w[k] = law.K.w(r);
       if constexpr (Wall) {
         f *= law.wall_factor(j, dx, dy, dz) * law.vol[j];
       } else {
@@ -523,20 +528,18 @@ struct StepKernel {
   // restrict-qualified parameters let i's sums stay in registers through the scatter: inlined,
   // they were kept in memory, stored and reloaded for every pair.
   // With a yield stress each particle also keeps, after its six sums, the two sums of its
-  // yield pressure (rates_pass), which only its own pass adds to.
-  static constexpr std::size_t kRateSums = Fx::yield ? 8 : 6;  // values per particle
-  [[gnu::noinline]] static void rates_scatter(const RatesTerms& __restrict t,
-                                              const detail::Near& __restrict nb, std::uint32_t m,
-                                              double vol_i, double* __restrict sym,
-                                              detail::V4& __restrict l4,
-                                              detail::V2& __restrict l2) {
+  // yield pressure (strain_rate_pass), which only its own pass adds to.
+  static constexpr std::size_t kStrainRateSums = EffectsT::yield ? 8 : 6;  // values per particle
+  [[gnu::noinline]] static void strain_rate_scatter(
+      const StrainRateTerms& __restrict t, const detail::Near& __restrict nb, std::uint32_t m,
+      double vol_i, double* __restrict sym, detail::V4& __restrict l4, detail::V2& __restrict l2) {
     detail::V4 li4 = l4;
     detail::V2 li2 = l2;
     for (std::uint32_t k = 0; k < m; ++k) {
       const detail::V4 t4 = {t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
       const detail::V2 t2 = {t.t[4][k], t.t[5][k]};
       li4 += t.vol_j[k] * t4, li2 += t.vol_j[k] * t2;
-      double* sj = sym + kRateSums * std::size_t{nb.j[k]};
+      double* sj = sym + kStrainRateSums * std::size_t{nb.j[k]};
       detail::V4 s4;
       detail::V2 s2;
       std::memcpy(&s4, sj, sizeof s4), std::memcpy(&s2, sj + 4, sizeof s2);
@@ -557,9 +560,9 @@ struct StepKernel {
   // of a particle in a layer one or two particles thick is about zero whatever the layer weighs,
   // so such a layer had no friction at its base and ran on down slopes far below its yield angle
   // (docs/theory.md §1).
-  static double rates_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
-                           const PairLaw& pair, const Kernel<Shape>& K, const SolverSettings& st,
-                           Field<double>& acc) {
+  static double strain_rate_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
+                                 const PairLaw& pair, const Kernel<Shape>& K,
+                                 const SolverSettings& st, Field<double>& acc) {
     const BinghamDruckerPrager law{st.eta_b_Pa_s, st.friction, st.cohesion_Pa, st.papanastasiou_m_s,
                                    st.eta_max_Pa_s};
     const SmagorinskyClosure closure{st.smagorinsky_cs * st.smagorinsky_cs * st.dx_m * st.dx_m};
@@ -567,7 +570,7 @@ struct StepKernel {
     // L_ab = dv_a / dx_b = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b; only its symmetric part
     // enters the strain rate, so each particle sums the 6 values L_aa and L_ab + L_ba. A fluid
     // pair gives them from u = (v_j - v_i) f and x_ij to both particles, over the other's volume.
-    acc.resize(kRateSums * std::size_t{nf});
+    acc.resize(kStrainRateSums * std::size_t{nf});
     double* sym = acc.data();
     const double* p = P.p.data();
     const double w0 = K.w(0.0);
@@ -576,16 +579,16 @@ struct StepKernel {
     {
 #pragma omp single
       balance.plan(L, static_cast<unsigned>(omp_get_num_threads()));
-      detail::for_each_owned<kRateSums>(
+      detail::for_each_owned<kStrainRateSums>(
           L, balance,
           [&](std::uint32_t i) {
-            double* si = sym + kRateSums * std::size_t{i};
+            double* si = sym + kStrainRateSums * std::size_t{i};
             std::fill_n(si, 6, 0.0);
-            if constexpr (Fx::yield) si[6] = P.vol[i] * p[i] * w0, si[7] = P.vol[i] * w0;
+            if constexpr (EffectsT::yield) si[6] = P.vol[i] * p[i] * w0, si[7] = P.vol[i] * w0;
           },
           std::array<double*, 1>{sym});
 #pragma omp barrier
-      RatesTerms t;
+      StrainRateTerms t;
       detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
         const double v_i[3] = {P.vx[i], P.vy[i], P.vz[i]};
         const double vol_i = P.vol[i];
@@ -595,29 +598,29 @@ struct StepKernel {
         detail::V2 l2 = {}, l2p = {};
         detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<false>(pair, v_i, nb, m, t);
-                                rates_scatter(t, nb, m, vol_i, sym, l4, l2);
+                                strain_rate_terms<false>(pair, v_i, nb, m, t);
+                                strain_rate_scatter(t, nb, m, vol_i, sym, l4, l2);
                               });
         detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                               [&](const detail::Near& nb, std::uint32_t m) {
-                                rates_terms<true>(pair, v_i, nb, m, t);
+                                strain_rate_terms<true>(pair, v_i, nb, m, t);
                                 for (std::uint32_t k = 0; k < m; ++k) {
                                   l4 += detail::V4{t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
                                   l2 += detail::V2{t.t[4][k], t.t[5][k]};
-                                  if constexpr (Fx::yield) {
+                                  if constexpr (EffectsT::yield) {
                                     const double vw = pair.vol[nb.j[k]] * t.w[k];
                                     l2p += detail::V2{vw * p[nb.j[k]], vw};
                                   }
                                 }
                               });
-        double* si = sym + kRateSums * std::size_t{i};
+        double* si = sym + kStrainRateSums * std::size_t{i};
         for (int k = 0; k < 4; ++k) si[k] += l4[k];
         for (int k = 0; k < 2; ++k) si[4 + k] += l2[k];
-        if constexpr (Fx::yield)
+        if constexpr (EffectsT::yield)
           for (int k = 0; k < 2; ++k) si[6 + k] += l2p[k];
       });
       auto viscosity = [&](std::uint32_t i) {
-        const double* g = sym + kRateSums * std::size_t{i};
+        const double* g = sym + kStrainRateSums * std::size_t{i};
         // deviatoric strain rate e_dot (eqs. 3-4) and gamma_dot = sqrt(2 e_dot : e_dot) (eq. 2)
         const double tr3 = (g[0] + g[1] + g[2]) / 3.0;
         const double exx = g[0] - tr3, eyy = g[1] - tr3, ezz = g[2] - tr3;
@@ -626,8 +629,8 @@ struct StepKernel {
             exx * exx + eyy * eyy + ezz * ezz + 2.0 * (exy * exy + exz * exz + eyz * eyz);
         const double gamma_dot = std::sqrt(2.0 * e2);
         double eta = st.eta_b_Pa_s;
-        if constexpr (Fx::yield) eta = law.viscosity(gamma_dot, g[6] / g[7]);
-        if constexpr (Fx::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
+        if constexpr (EffectsT::yield) eta = law.viscosity(gamma_dot, g[6] / g[7]);
+        if constexpr (EffectsT::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
         P.eta[i] = eta;
         eta_max = std::max(eta_max, eta);
       };
@@ -653,7 +656,7 @@ struct StepKernel {
     double* az = P.az.data();
     double* cont = P.drho.data();  // sum of V_j v_ij . grad_i W_ij, then rho_i times it
     ViscousMatrix& C = im.viscous_matrix;
-    if constexpr (Fx::implicit) {
+    if constexpr (EffectsT::implicit) {
       C.col.resize(L.entries()), C.coef.resize(L.entries());
       C.count.resize(P.fluid_count), C.diag.resize(P.fluid_count);
     }
@@ -670,7 +673,7 @@ struct StepKernel {
           L, balance,
           [&](std::uint32_t i) {
             ax[i] = ay[i] = az[i] = cont[i] = 0.0;
-            if constexpr (Fx::implicit) diag[i] = 0.0;
+            if constexpr (EffectsT::implicit) diag[i] = 0.0;
           },
           sums);
       // only live walls are listed (the others' sums stay zero)
@@ -679,7 +682,7 @@ struct StepKernel {
         const typename PairLaw::Own o = law.own(i);
         double a[3] = {0.0, 0.0, 0.0};
         double cont_i = 0.0;
-        double d_i = 0.0;               // implicit step: the row sum of i
+        double d_i = 0.0;                      // implicit step: the row sum of i
         std::uint32_t row = L.fluid_first(i);  // and where its next entry goes
         // per chunk: the pair terms into buffers (SIMD lanes), then the sums in list order
         typename PairLaw::Terms t;
@@ -695,7 +698,7 @@ struct StepKernel {
                                   c_i += t.ci[k], cont[j] += t.cj[k];
                                 }
                                 a[0] = a0, a[1] = a1, a[2] = a2, cont_i = c_i;
-                                if constexpr (Fx::implicit) {
+                                if constexpr (EffectsT::implicit) {
                                   for (std::uint32_t k = 0; k < m; ++k) {
                                     const std::uint32_t j = nb.j[k];
                                     col[row + k] = j, coef[row + k] = -t.kv[k];
@@ -713,12 +716,12 @@ struct StepKernel {
                                   c_i += t.ci[k], cont[nb.j[k]] += t.cj[k];
                                 }
                                 a[0] = a0, a[1] = a1, a[2] = a2, cont_i = c_i;
-                                if constexpr (Fx::implicit)
+                                if constexpr (EffectsT::implicit)
                                   for (std::uint32_t k = 0; k < m; ++k) d_i -= t.kv[k];
                               });
         ax[i] += a[0], ay[i] += a[1], az[i] += a[2];
         cont[i] += cont_i;
-        if constexpr (Fx::implicit) {
+        if constexpr (EffectsT::implicit) {
           diag[i] += d_i;
           count[i] = row - L.fluid_first(i);
         }
@@ -898,10 +901,10 @@ struct StepKernel {
     const auto& g = st.gravity_m_s2;
     const double g_abs = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     const double tolerance = st.implicit_tolerance * (g_abs > 0.0 ? g_abs : 9.81);
-    const ViscousSolveResult r = solve_viscous(
-        im.list, im.solve_balance, im.viscous_matrix, kick, nf, im.bx.data(), im.by.data(),
-        im.bz.data(), im.wx.data(), im.wy.data(), im.wz.data(), tolerance,
-        st.implicit_max_iterations, im.viscous_work);
+    const ViscousSolveResult r =
+        solve_viscous(im.list, im.solve_balance, im.viscous_matrix, kick, nf, im.bx.data(),
+                      im.by.data(), im.bz.data(), im.wx.data(), im.wy.data(), im.wz.data(),
+                      tolerance, st.implicit_max_iterations, im.viscous_work);
     Solver::ViscousStats& stats = s.viscous_stats_;
     stats.last_iterations = r.iterations;
     stats.last_residual_m_s2 = r.residual_m_s2;
@@ -961,8 +964,8 @@ struct StepKernel {
         if (!ok) bad = std::min<std::size_t>(bad, i);
       };
       detail::for_each_owned(im.list, im.forces_balance, kick_drift, written);
-      // boundary particles: only the density evolves (dynamic boundary, docs/theory.md §3), and only
-      // that of live walls can; a wall's pressure follows its density
+      // boundary particles: only the density evolves (dynamic boundary, docs/theory.md §3), and
+      // only that of live walls can; a wall's pressure follows its density
       for_each_live_wall(im, wall_begin, n, [&](std::size_t i) {
         P.rho_half[i] += kick * P.drho[i];
         P.rho[i] = P.rho_half[i] + half * P.drho[i];
@@ -1020,7 +1023,7 @@ constexpr StepFn step_for() {
   if constexpr ((y || t || iv) && !v) {
     return nullptr;  // a yield stress, an eddy viscosity or the implicit step need the viscous term
   } else {
-    return &StepKernel<Shape, Effects<v, y, av, r, t, iv>>::run;
+    return &StepKernel<Shape, Effects<v, y, av, r, t, iv>>::step;
   }
 }
 

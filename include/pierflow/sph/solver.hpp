@@ -1,7 +1,7 @@
 #pragma once
 // Weakly-compressible SPH solver: one leap-frog step (docs/theory.md §4) is
 //   [bin + sort + neighbour lists] -> [Shepard, eq. 18] -> EOS (5)
-//   -> [rates + effective viscosity, eqs. 1-6] -> continuity (15) + momentum (17)
+//   -> [strain rate + effective viscosity, eqs. 1-6] -> continuity (15) + momentum (17)
 //   -> time step -> kick/drift -> health check,
 // the lists being rebuilt only when a particle has moved half the Verlet skin. Positions on
 // periodic axes are wrapped at each rebuild, so between rebuilds they may lie up to half the
@@ -47,8 +47,9 @@ class SolveError : public InstabilityError {
 
 // Wall-clock seconds spent per pass since the start of the run.
 struct PassTimes {
-  // sort_s: binning, sorting and building the neighbour lists; solve_s: the implicit viscous
-  // step's conjugate gradients
+  // sort_s: binning, sorting and building the neighbour lists; rates_s: the strain-rate pass
+  // (strain rate and effective viscosity; `rates` in the run's summary); solve_s: the implicit
+  // viscous step's conjugate gradients
   double sort_s = 0, shepard_s = 0, eos_s = 0, rates_s = 0, forces_s = 0, solve_s = 0,
          integrate_s = 0;
   double total() const {
@@ -136,7 +137,7 @@ class Solver {
 
  private:
   struct Impl;
-  template <class Shape, class Fx>
+  template <class Shape, class EffectsT>
   friend struct StepKernel;
   [[noreturn]] void report_instability(std::size_t sorted_index) const;
   [[noreturn]] void report_collapsed_step(double dt, std::size_t sorted_index) const;
