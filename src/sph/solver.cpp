@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "pierflow/sph/time_step.hpp"
+#include "solver_state.hpp"
 #include "step_pick.hpp"
 
 namespace pierflow::sph {
@@ -275,9 +276,9 @@ std::size_t Solver::memory_bytes() const {
   // the implicit viscous step: its matrix, right-hand side, solution and scratch
   const ViscousMatrix& C = im.viscous_matrix;
   add(C.col), add(C.coef), add(C.count), add(C.diag);
-  for (const Field<double>* v : {&im.bx, &im.by, &im.bz, &im.wx, &im.wy, &im.wz,
-                                 &im.viscous_work.w, &im.viscous_work.b, &im.viscous_work.r,
-                                 &im.viscous_work.z, &im.viscous_work.p, &im.viscous_work.q})
+  for (const Field<double>* v :
+       {&im.bx, &im.by, &im.bz, &im.wx, &im.wy, &im.wz, &im.viscous_work.w, &im.viscous_work.b,
+        &im.viscous_work.r, &im.viscous_work.z, &im.viscous_work.p, &im.viscous_work.q})
     add(*v);
   add(im.viscous_work.partial);
   return bytes + fluid_grid_.bytes() + wall_grid_.bytes() + impl_->list.bytes();

@@ -1,6 +1,6 @@
 // The step instantiations for the cubic spline kernel (one translation unit per kernel, so that
 // the effect combinations compile in parallel).
-#include "step-inl.hpp"
+#include "step.hpp"
 #include "step_pick.hpp"
 
 namespace pierflow::sph {

@@ -1,6 +1,7 @@
 #pragma once
-// The compiled steps of each kernel, one per effect combination (step-inl.hpp).
-#include "step-inl.hpp"
+// The compiled steps of each kernel, one per effect combination (step.hpp).
+#include "pierflow/sph/settings.hpp"
+#include "solver_state.hpp"
 
 namespace pierflow::sph {
 

@@ -1,5 +1,5 @@
 // The step instantiations for the Wendland C2 kernel (see step_cubic.cpp).
-#include "step-inl.hpp"
+#include "step.hpp"
 #include "step_pick.hpp"
 
 namespace pierflow::sph {

@@ -3,9 +3,9 @@
 // (for_each_near), the particles of the cells near a point (for_each_in_ranges), the fluid in the
 // colour schedule of the neighbour lists (for_each_coloured, docs/theory.md §5) and the
 // per-particle loops that keep each particle on the thread that works on it (for_each_owned,
-// for_each_part). No physics: the passes (src/sph: step-inl.hpp, viscous_solve.cpp) call these with
-// their own pair terms. Internal to the solver (namespace detail); public so that the tests can
-// check the pair selection against the lists.
+// for_each_part). No physics: the passes (the pass headers of src/sph, viscous_solve.cpp) call
+// these with their own pair terms. Internal to the solver (namespace detail); public so that the
+// tests can check the pair selection against the lists.
 #include <omp.h>
 
 #include <algorithm>
