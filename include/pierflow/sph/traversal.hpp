@@ -3,8 +3,9 @@
 // (for_each_near), the particles of the cells near a point (for_each_in_ranges), the fluid in the
 // colour schedule of the neighbour lists (for_each_coloured, docs/theory.md §5) and the
 // per-particle loops that keep each particle on the thread that works on it (for_each_owned,
-// for_each_part). No physics: the passes (step-inl.hpp, viscous_solve.cpp) call these with their
-// own pair terms.
+// for_each_part). No physics: the passes (the pass headers of src/sph, viscous_solve.cpp) call
+// these with their own pair terms. Internal to the solver (namespace detail); public so that the
+// tests can check the pair selection against the lists.
 #include <omp.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "pierflow/sph/cell_grid.hpp"
 #include "pierflow/sph/neighbour_list.hpp"
 #include "pierflow/sph/particles.hpp"
+#include "pierflow/sph/task_balance.hpp"
 
 namespace pierflow::sph::detail {
 
@@ -101,7 +103,7 @@ inline void for_each_in_task(const NeighbourList& L, std::uint32_t t, F& visit) 
 }
 
 // Calls visit(i) for every active fluid particle in the colour schedule of the lists: the tasks
-// of one colour shared among the threads by the pass's balance (neighbour_list.hpp, planned for
+// of one colour shared among the threads by the pass's balance (task_balance.hpp, planned for
 // these lists and the threads of this parallel region), colour by colour, each task once the close
 // tasks of earlier colours it waits for have finished (a thread first runs those of its share that
 // are ready, then the others as they become so); the balance learns what each task took. Must be
