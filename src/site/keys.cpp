@@ -72,6 +72,7 @@ std::vector<KeySpec> build_table() {
   const TankScene tank;
   const Pier pier;
   const Simulation sim;
+  const Design design;
   const std::string none = "none";
   const std::string required = "required";
   const std::string f = "flume";
@@ -83,6 +84,7 @@ std::vector<KeySpec> build_table() {
       section("scene", KeyKind::section, required),
       section("piers", KeyKind::list, required),
       section("bridge", KeyKind::section, "empty"),
+      section("design", KeyKind::section, "empty"),
       section("simulation", KeyKind::section, "all defaults"),
 
       text("site.name", required),
@@ -188,6 +190,10 @@ std::vector<KeySpec> build_table() {
       number({"bridge.opening_width_m", "m", {}, positive(5000.0), {}, none}),
       number({"bridge.foundation_depth_m", "m", {}, positive(200.0), {}, none}),
       number({"bridge.design_boulder_diameter_m", "m", {}, positive(20.0), {}, none}),
+
+      number({"design.load_factor", "", design.load_factor, closed(1.0, 5.0)}),
+      number({"design.dynamic_load_factor", "", {}, closed(1.0, 5.0), {}, "load_factor"}),
+      number({"design.static_load_factor", "", {}, closed(1.0, 5.0), {}, "load_factor"}),
 
       choice("simulation.preset", kPresetNames, std::string(to_string(sim.preset))),
       number({"simulation.dx_m", "m", {}, positive(10.0), {}, "from preset"}),

@@ -244,6 +244,15 @@ void read_bridge(MapReader& r, Site& site) {
   r.finish("", "");
 }
 
+void read_design(MapReader& r, Site& site) {
+  Design& d = site.design;
+  d.given = true;
+  d.load_factor = r.number("load_factor").value_or(d.load_factor);
+  d.dynamic_load_factor = r.number("dynamic_load_factor");
+  d.static_load_factor = r.number("static_load_factor");
+  r.finish("", "");
+}
+
 void read_simulation(MapReader& r, Site& site, Diagnostics& diagnostics) {
   Simulation& s = site.simulation;
   s.preset = r.choice<Preset>("preset", kPresetNames).value_or(s.preset);
@@ -287,6 +296,7 @@ Site read_site(const YAML::Node& root, Diagnostics& diagnostics, AbsentPiers abs
   }
   read_piers(top, diagnostics, scene_type, absent, site);
   if (auto r = open_section(top, diagnostics, "bridge", false)) read_bridge(*r, site);
+  if (auto r = open_section(top, diagnostics, "design", false)) read_design(*r, site);
   if (auto r = open_section(top, diagnostics, "simulation", false)) {
     read_simulation(*r, site, diagnostics);
   }

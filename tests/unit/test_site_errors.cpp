@@ -44,6 +44,11 @@ const std::vector<Case> kCases = {
     {"absurd-unit-weight.yaml",
      {"absurd-unit-weight.yaml:5:22: debris.unit_weight_kN_m3: must be at most 30 kN/m^3, got "
       "45.0"}},
+    {"bad-design.yaml",
+     {"bad-design.yaml:7:16: design.load_factor: must be at least 1, got 0.9",
+      "bad-design.yaml:8:3: design.static_factr: unknown key `static_factr`; valid keys here: "
+      "load_factor, dynamic_load_factor, static_load_factor",
+      "bad-design.yaml:9:24: design.dynamic_load_factor: expected a number, found `high`"}},
     {"both-release-settings.yaml",
      {"both-release-settings.yaml:7:22: scene.fluid_elevation_m: give either release_volume_m3 or "
       "fluid_elevation_m, not both"}},
@@ -86,9 +91,9 @@ const std::vector<Case> kCases = {
       "release_volume_m3, fluid_elevation_m"}},
     {"key-spelt-as-path.yaml",
      {"key-spelt-as-path.yaml:6:1: piers[].y_m: unknown section `piers[].y_m`; valid sections "
-      "here: site, debris, scene, piers, bridge, simulation",
+      "here: site, debris, scene, piers, bridge, design, simulation",
       "key-spelt-as-path.yaml:7:1: scene.trough_width_m: unknown section `scene.trough_width_m`; "
-      "valid sections here: site, debris, scene, piers, bridge, simulation"}},
+      "valid sections here: site, debris, scene, piers, bridge, design, simulation"}},
     {"light-unit-weight.yaml",
      {"light-unit-weight.yaml:5:22: debris.unit_weight_kN_m3: must be at least 9.81 kN/m^3, got "
       "5.0"}},

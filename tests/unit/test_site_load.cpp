@@ -220,6 +220,24 @@ TEST(SiteLoad, EffectKeysKeepWhatWasGiven) {
       ps::SiteError);
 }
 
+// The design section's partial factors: absent, 1.0 and characteristic; one factor for every
+// load, or one per load kind.
+TEST(SiteLoad, DesignFactorsLandInTheirFields) {
+  const ps::Site none = parse(kMinimalFlume);
+  EXPECT_FALSE(none.design.given);
+  EXPECT_EQ(none.design.dynamic_factor(), 1.0);
+  EXPECT_EQ(none.design.static_factor(), 1.0);
+  const ps::Site one = parse(kMinimalFlume + "design: {load_factor: 1.35}\n");
+  EXPECT_TRUE(one.design.given);
+  EXPECT_EQ(one.design.dynamic_factor(), 1.35);
+  EXPECT_EQ(one.design.static_factor(), 1.35);
+  const ps::Site each =
+      parse(kMinimalFlume + "design: {dynamic_load_factor: 1.5, static_load_factor: 1.2}\n");
+  EXPECT_EQ(each.design.load_factor, 1.0);
+  EXPECT_EQ(each.design.dynamic_factor(), 1.5);
+  EXPECT_EQ(each.design.static_factor(), 1.2);
+}
+
 TEST(SiteLoad, EveryTankKeyLandsInItsField) {
   const ps::Site site = parse(R"(
 site: {name: tank}

@@ -134,6 +134,18 @@ struct Bridge {
   std::optional<double> design_boulder_diameter_m;
 };
 
+// Partial factors on the loads, used only by the assessment (docs/site-format.md, `design`): the
+// design load is the factor times the characteristic load. Absent, every factor is 1.0 and the
+// reports state the loads as characteristic.
+struct Design {
+  bool given = false;                         // the site file has a design section
+  double load_factor = 1.0;                   // every load kind without a factor of its own
+  std::optional<double> dynamic_load_factor;  // peak loads, peak base shear and moment
+  std::optional<double> static_load_factor;   // static loads of the deposit at rest
+  double dynamic_factor() const { return dynamic_load_factor.value_or(load_factor); }
+  double static_factor() const { return static_load_factor.value_or(load_factor); }
+};
+
 struct Simulation {
   Preset preset = Preset::standard;
   double dx_m = kPresetSpacing_m[static_cast<int>(Preset::standard)];  // particle spacing
@@ -156,6 +168,7 @@ struct Site {
   std::variant<FlumeScene, TankScene> scene;
   std::vector<Pier> piers;
   Bridge bridge;
+  Design design;
   Simulation simulation;
 
   SceneType scene_type() const {
