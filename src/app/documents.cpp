@@ -1,5 +1,6 @@
 #include "documents.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace pierflow::app {
@@ -106,6 +107,17 @@ json scene_json(const scene::Scene& scene) {
       {"platform_hi_m", scene.platform_hi_m},
       {"floor_z_m", scene.floor_z_m},
       {"release_surface_z_m", scene.release_surface_z_m},
+      // The a-priori Reynolds number at the pier that decided the turbulence closure
+      // (docs/scenes.md); an inviscid material's is infinite, written as null.
+      {"regime_estimate",
+       {{"speed_m_s", scene.regime.speed_m_s},
+        {"depth_m", scene.regime.depth_m},
+        {"reynolds",
+         std::isfinite(scene.regime.reynolds) ? json(scene.regime.reynolds) : json(nullptr)},
+        {"formula",
+         "Re0 = v0 rho L0 / eta_b: v0 the free-fall speed of the release height (the speed c0 is "
+         "derived from), L0 = 4/9 H0 the Ritter dam-break depth of the deepest released column "
+         "(docs/theory.md eq. 24)"}}},
   };
 }
 
