@@ -78,11 +78,37 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
                f.moment_peak_time_s,
                f.peak_height_m ? fmt::format("{:.3g} m", *f.peak_height_m) : "-");
   }
+  const assess::DesignLoads& d = p.design;
+  fmt::print(out,
+             "  design loads:  peak {} ({} governs, characteristic {} x {:g}); static {} ({} "
+             "governs, characteristic {} x {:g}); {}\n",
+             pages::format_force(d.peak.design_N), d.peak.governs,
+             pages::format_force(d.peak.characteristic_N), d.peak.factor,
+             pages::format_force(d.static_load.design_N), d.static_load.governs,
+             pages::format_force(d.static_load.characteristic_N), d.static_load.factor, d.basis);
+  const assess::Regime& r = p.regime;
+  const std::string estimate =
+      !r.estimate ? std::string("not recorded")
+      : r.estimate->reynolds
+          ? fmt::format("{:.3g} ({})", *r.estimate->reynolds, assess::to_string(r.estimate_verdict))
+          : std::string("infinite (turbulent)");
+  fmt::print(out,
+             "  regime:        at the pier Re = {:.3g}, Fr = {:.3g}: {}{}; the scene's estimate "
+             "before the run Re0 = {} decided the closure ({})\n",
+             r.reynolds, r.froude, assess::to_string(r.verdict),
+             r.unresolved.empty() ? "" : " [unresolved]", estimate, r.closure_on ? "on" : "off");
+  for (const assess::QuantityResolution& q : p.resolution.quantities) {
+    if (q.resolved) continue;
+    fmt::print(out, "  unresolved:    {}; {}\n", assess::unresolved_text(q), assess::kRefineAdvice);
+  }
   fmt::print(out, "  blockage risk: {}\n", p.risk.blockage);
   for (const assess::Finding& f : p.risk.reasons) fmt::print(out, "    - {}\n", f.because);
   fmt::print(out, "  what to do:\n");
   for (const assess::Finding& f : p.risk.recommendations) {
     fmt::print(out, "    - {}: {}\n", assess::to_string(f.topic), f.text);
+  }
+  for (const assess::Finding& f : p.risk.withheld) {
+    fmt::print(out, "    - {} ({}): {}\n", assess::to_string(f.topic), f.rule, f.text);
   }
   fmt::print(out, "report: {}\n", (a.run.dir / "report.html").string());
 }

@@ -8,6 +8,7 @@ add_library(pierflow_assess STATIC
   footprint.cpp
   loads.cpp
   reach.cpp
+  resolution.cpp
   rules.cpp
   run_record.cpp
   signal.cpp

@@ -91,7 +91,11 @@ std::vector<CrossCheck> cross_checks(const PierAssessment& p, const RunRecord& r
   if (!p.loads.reached || !(p.flow.h_m > 0.0)) return out;  // no flow at the pier: nothing to check
   const double v = p.flow.v_m_s, h = p.flow.h_m, rho = p.flow.rho_kg_m3, D = p.width_normal_m;
   const json dyn_inputs = {{"v_m_s", v}, {"h_m", h}, {"rho_kg_m3", rho}, {"D_m", D}};
+  const std::vector<Quantity> dynamic = {Quantity::flow_depth, Quantity::velocity,
+                                         Quantity::density};
   auto against_peak = [&](CrossCheck c) {
+    c.rests_on = dynamic;
+    c.unresolved = resolution_note(p.resolution, c.rests_on);
     c.compared_with = "peak";
     c.simulated_N = p.loads.peak_N;
     if (c.estimate_N > 0.0) c.ratio = p.loads.peak_N / c.estimate_N;
@@ -179,6 +183,8 @@ std::vector<CrossCheck> cross_checks(const PierAssessment& p, const RunRecord& r
     c.inputs = {{"v_m_s", v}, {"r_m", 0.5 * *run.boulder_m}};
     c.estimate_N = *p.boulder_force_N;
     c.compared_with = "none";
+    c.rests_on = {Quantity::velocity};
+    c.unresolved = resolution_note(p.resolution, c.rests_on);
     c.note =
         "block stones are not in the continuum model (docs/assessment.md §9); the boulder is "
         "taken to travel at the approach velocity of the flow";
@@ -280,6 +286,12 @@ PierLoadFigures pier_load_figures(const RunRecord& run, const SeriesPierLayout& 
   return f;
 }
 
+FlowRegime regime_by_reynolds(double reynolds) {
+  return reynolds < kLowerCriticalReynolds   ? FlowRegime::laminar
+         : reynolds > kUpperCriticalReynolds ? FlowRegime::turbulent
+                                             : FlowRegime::transitional;
+}
+
 Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   Regime r;
   r.eta_Pa_s = eta;
@@ -299,9 +311,7 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
   }
   r.reynolds = empirical::reynolds(f.v_m_s, f.rho_kg_m3, f.h_m, eta);
   r.froude = empirical::froude(f.v_m_s, f.h_m);
-  r.verdict = r.reynolds < kLowerCriticalReynolds   ? FlowRegime::laminar
-              : r.reynolds > kUpperCriticalReynolds ? FlowRegime::turbulent
-                                                    : FlowRegime::transitional;
+  r.verdict = regime_by_reynolds(r.reynolds);
   if (r.verdict != FlowRegime::laminar && closure) {
     r.note = fmt::format(
         "Re = {:.3g} is above {:g}, so the flow at the pier is {}. The run carried the "
@@ -321,6 +331,182 @@ Regime regime_of(const FlowAtPier& f, double eta, bool closure) {
         r.reynolds, kLowerCriticalReynolds, to_string(r.verdict));
   }
   return r;
+}
+
+// The scene's estimate before the run beside the assessment's figure at the pier, what each is
+// computed from, why they differ, and what the closure decision rests on (docs/assessment.md §5).
+void compare_with_estimate(Regime& r, const RunRecord& run, const FlowAtPier& f) {
+  r.closure_on = run.turbulence_closure;
+  r.closure_basis = run.closure_reason.empty()
+                        ? std::string("not recorded (a run of an earlier pierflow)")
+                        : run.closure_reason;
+  r.estimate = run.regime_estimate;
+  const std::string closure = fmt::format(
+      "The turbulence closure was {} ({} by simulation.turbulence_closure = {}); its basis: {}.",
+      r.closure_on ? "on" : "off", run.inputs.closure_setting == "auto" ? "decided" : "set",
+      run.inputs.closure_setting.empty() ? std::string("?") : run.inputs.closure_setting,
+      r.closure_basis);
+  if (!r.estimate) {
+    r.comparison =
+        "The scene's a-priori estimate of Re is not recorded in this run directory. " + closure;
+    return;
+  }
+  const RegimeEstimateRecord& e = *r.estimate;
+  r.estimate_verdict = e.reynolds ? regime_by_reynolds(*e.reynolds) : FlowRegime::turbulent;
+  const std::string estimate = fmt::format(
+      "the scene's a-priori estimate Re0 = v0 rho0 L0 / eta_b = {} ({}), from the release "
+      "alone before the run: v0 = {:.3g} m/s, the free-fall speed of the release height, and "
+      "L0 = {:.3g} m, the Ritter depth 4/9 of the deepest released column, with the material's "
+      "rho0 = {:.4g} kg/m^3 and eta_b = {:g} Pa s",
+      e.reynolds ? fmt::format("{:.3g}", *e.reynolds) : std::string("infinite"),
+      to_string(r.estimate_verdict), e.speed_m_s, e.depth_m, run.density_kg_m3, run.viscosity_Pa_s);
+  if (r.verdict == FlowRegime::none) {
+    r.comparison = fmt::format(
+        "Re at the pier is not known (no flow depth or no flow measured there); {} decided the "
+        "closure. {}",
+        estimate, closure);
+    return;
+  }
+  r.contradicts = r.estimate_verdict != r.verdict;
+  std::string text = fmt::format(
+      "Two Reynolds numbers. The assessment's Re = v rho h / eta_b = {:.3g} ({}) is of the "
+      "simulated flow sampled at the pier: v = {:.3g} m/s, h = {:.3g} m, rho = {:.4g} kg/m^3. "
+      "Beside it stands {}. ",
+      r.reynolds, to_string(r.verdict), f.v_m_s, f.h_m, f.rho_kg_m3, estimate);
+  if (e.speed_m_s > 0.0 && e.depth_m > 0.0) {
+    text += fmt::format(
+        "They differ because the estimate takes the release's upper bounds of speed and depth "
+        "while the flow at the pier has lost height, speed and depth on its way: it arrives at "
+        "{:.2g} of v0 and {:.2g} of L0. ",
+        f.v_m_s / e.speed_m_s, f.h_m / e.depth_m);
+  }
+  text += closure;
+  if (r.contradicts) {
+    text += fmt::format(
+        " The two fall in different regimes: the closure follows the estimate made before the "
+        "run, the regime at the pier is that of the simulated flow{}.",
+        r.closure_on ? "; where the flow at the pier is laminar the closure's eddy viscosity, "
+                       "(C_s dx)^2 |S|, adds dissipation the laminar Bingham model does not need"
+                     : "; the run carried no closure although the flow at the pier is above the "
+                       "laminar range");
+  }
+  r.comparison = text;
+}
+
+// The governing characteristic loads and their design values (docs/assessment.md, "Design
+// loads"): the simulated figure governs unless it lies below every empirical estimate whose
+// inputs are resolved; then the lowest of those governs.
+DesignLoads design_loads(const PierAssessment& p, const RunRecord& run, const Settings& s) {
+  DesignLoads d;
+  d.factors_given = run.design.given;
+  d.dynamic_factor = run.design.dynamic_factor();
+  d.static_factor = run.design.static_factor();
+  d.basis = d.factors_given
+                ? fmt::format(
+                      "design loads = partial factor x characteristic load: {:g} on the "
+                      "peak (dynamic) loads, {:g} on the static loads (site file, design)",
+                      d.dynamic_factor, d.static_factor)
+                : std::string(
+                      "characteristic loads: the site file gives no design section, so "
+                      "the partial factors are 1.0 and the design loads equal them");
+  d.peak.kind = "peak";
+  d.static_load.kind = "static";
+  d.peak.factor = d.dynamic_factor;
+  d.static_load.factor = d.static_factor;
+  if (!p.loads.reached) {
+    d.peak.governs = d.static_load.governs = "none";
+    d.peak.why = d.static_load.why = "the flow did not reach the pier";
+    return d;
+  }
+  const std::string width_note = resolution_note(p.resolution, {Quantity::pier_width});
+  // Peak: the simulated peak against the empirical estimates with resolved inputs.
+  {
+    GoverningLoad& g = d.peak;
+    g.simulated_N = p.loads.peak_N;
+    const CrossCheck* lowest = nullptr;
+    double hi = 0.0;
+    std::size_t unresolved = 0;
+    for (const CrossCheck& c : p.cross_checks) {
+      if (c.compared_with != "peak") continue;
+      if (!c.unresolved.empty()) {
+        ++unresolved;
+        continue;
+      }
+      if (!lowest || c.estimate_N < lowest->estimate_N) lowest = &c;
+      hi = std::max(hi, c.estimate_N);
+    }
+    if (!lowest) {
+      g.governs = "simulated";
+      g.why =
+          unresolved
+              ? fmt::format("no empirical estimate to weigh it against: theirs {}",
+                            resolution_note(p.resolution, {Quantity::flow_depth, Quantity::velocity,
+                                                           Quantity::density}))
+              : std::string(
+                    "no empirical estimate to weigh it against (no flow depth "
+                    "measured upstream of the pier)");
+    } else if (p.loads.peak_N >= lowest->estimate_N) {
+      g.governs = "simulated";
+      g.empirical_N = lowest->estimate_N;
+      g.empirical_name = lowest->name;
+      g.why = p.loads.peak_N <= hi ? fmt::format(
+                                         "the simulated peak lies within the empirical estimates "
+                                         "({:.3g} to {:.3g} N), which bracket it",
+                                         lowest->estimate_N, hi)
+                                   : fmt::format(
+                                         "the simulated peak lies above every empirical estimate "
+                                         "({:.3g} to {:.3g} N)",
+                                         lowest->estimate_N, hi);
+    } else {
+      g.governs = "empirical";
+      g.empirical_N = lowest->estimate_N;
+      g.empirical_name = lowest->name;
+      g.why = fmt::format(
+          "the simulated peak {:.3g} N lies below every empirical estimate ({:.3g} to {:.3g} N), "
+          "so none confirms it: the lowest, {}, governs until a finer run confirms the "
+          "simulated figure (pierflow study)",
+          p.loads.peak_N, lowest->estimate_N, hi, lowest->name);
+    }
+    g.characteristic_N = g.governs == "simulated" ? *g.simulated_N : *g.empirical_N;
+    if (g.governs == "simulated") g.unresolved = width_note;
+  }
+  // Static: the settled simulated load against the hydrostatic load on the final deposit.
+  {
+    GoverningLoad& g = d.static_load;
+    g.simulated_N = p.loads.static_N;
+    g.empirical_N = empirical::static_force_N(s.static_k, run.density_kg_m3,
+                                              p.deposit.depth_at_pier_m, p.width_normal_m);
+    g.empirical_name = "hydrostatic on the deposit";
+    if (!g.simulated_N) {
+      g.governs = "empirical";
+      g.why =
+          "no settled simulated static load: the hydrostatic load on the final deposit at "
+          "the pier governs";
+    } else if (*g.simulated_N >= *g.empirical_N) {
+      g.governs = "simulated";
+      g.why = fmt::format(
+          "the settled simulated static load is at least the hydrostatic load "
+          "on the final deposit ({:.3g} N)",
+          *g.empirical_N);
+    } else {
+      g.governs = "empirical";
+      g.why = fmt::format(
+          "the settled simulated static load {:.3g} N lies below the hydrostatic load on the "
+          "final deposit ({:.3g} N, k = {:g}), which governs",
+          *g.simulated_N, *g.empirical_N, s.static_k);
+    }
+    g.characteristic_N = g.governs == "simulated" ? *g.simulated_N : *g.empirical_N;
+    if (g.governs == "simulated") g.unresolved = width_note;
+  }
+  d.peak.design_N = d.peak.factor * *d.peak.characteristic_N;
+  d.static_load.design_N = d.static_load.factor * *d.static_load.characteristic_N;
+  if (p.pier_loads.available) {
+    d.shear_characteristic_N = p.pier_loads.shear_peak_N;
+    d.shear_design_N = d.dynamic_factor * p.pier_loads.shear_peak_N;
+    d.moment_characteristic_N_m = p.pier_loads.moment_peak_N_m;
+    d.moment_design_N_m = d.dynamic_factor * p.pier_loads.moment_peak_N_m;
+  }
+  return d;
 }
 
 void check_assessable(const RunRecord& run, const Settings& s) {
@@ -480,10 +666,12 @@ std::optional<double> front_x_m(const report::VtuSnapshot& snap) {
 // snapshot nearest the pier's peak, and the fluid front of every snapshot.
 void face_runup_and_density(const RunRecord& run, const Settings& s,
                             std::vector<PierAssessment>& piers, std::vector<FrontSample>& front) {
-  std::vector<std::size_t> peak_snapshot(piers.size(), 0);
+  std::vector<std::size_t> peak_snapshot(piers.size(), 0), velocity_snapshot(piers.size(), 0);
   for (std::size_t k = 0; k < piers.size(); ++k) {
     if (!run.snapshots.empty()) {
       peak_snapshot[k] = nearest_in_time(run.snapshots, piers[k].loads.peak_time_s);
+      velocity_snapshot[k] =
+          nearest_in_time(run.snapshots, piers[k].loads.approach_velocity_time_s);
     }
   }
   const double band = s.face_band_over_dx * run.dx_m;
@@ -500,7 +688,15 @@ void face_runup_and_density(const RunRecord& run, const Settings& s,
         p.deposit.runup_height_max_m = f.top_m;
         p.deposit.runup_time_s = t;
       }
+      if (si == velocity_snapshot[k] && p.loads.reached) {
+        p.flow.v_particles = f.particles;
+        p.flow.v_how += fmt::format(
+            "; {} fluid particles within {:g} dx of the impact face at t = {:.3g} s (the snapshot "
+            "nearest it)",
+            f.particles, s.face_band_over_dx, t);
+      }
       if (si == peak_snapshot[k] && f.particles && p.loads.reached) {
+        p.flow.rho_particles = f.particles;
         p.flow.rho_kg_m3 = f.density_sum_kg_m3 / static_cast<double>(f.particles);
         p.flow.rho_how = fmt::format(
             "mean density of the {} fluid particles within {:g} dx of the impact face at "
@@ -551,6 +747,8 @@ RuleInputs rule_inputs(const PierAssessment& p, const RunRecord& run, const Loca
   in.runup_height_m = p.deposit.runup_height_max_m;
   in.runup_empirical_m = p.deposit.runup_empirical_m;
   in.deposit_at_pier_m = p.deposit.depth_at_pier_m;
+  if (p.pier.height_m > 0.0) in.pier_height_m = p.pier.height_m;
+  in.resolution = p.resolution;
   in.wake_formed = p.vacuum.opens_at_s.has_value();
   in.wake_closes_at_s = p.vacuum.closes_at_s;
   in.pier_width_m = p.width_normal_m;
@@ -589,7 +787,24 @@ Reach reach_of(const PierAssessment& p, const RunRecord& run,
 // Regime, run-up rise, scour, boulder impact, cross-checks and the rules of a pier whose flow
 // and run-up are known.
 void judge_pier(PierAssessment& p, const RunRecord& run, const Settings& s) {
+  if (p.loads.reached) {
+    ResolutionInputs ri;
+    ri.dx_m = run.dx_m;
+    if (p.flow.h_m > 0.0) ri.flow_depth_m = p.flow.h_m;
+    ri.pier_width_m = p.width_normal_m;
+    ri.velocity_particles = p.flow.v_particles;
+    ri.density_particles = p.flow.rho_particles;
+    ri.velocity_how =
+        "fluid particles within the face band on the snapshot nearest the approach velocity";
+    ri.density_how = p.flow.rho_particles
+                         ? std::string("fluid particles behind the mean density at the face")
+                         : std::string("not sampled: the material's reference density is used");
+    p.resolution = judge_resolution(ri);
+  }
   p.regime = regime_of(p.flow, run.viscosity_Pa_s, run.turbulence_closure);
+  p.regime.unresolved =
+      resolution_note(p.resolution, {Quantity::flow_depth, Quantity::velocity, Quantity::density});
+  compare_with_estimate(p.regime, run, p.flow);
   p.deposit.runup_m = std::max(0.0, p.deposit.runup_height_max_m - p.flow.h_m);
   p.deposit.runup_empirical_m = empirical::runup_empirical_m(p.flow.v_m_s, 0.5 * std::numbers::pi);
   const LocalScour scour = local_scour(p);
@@ -599,6 +814,7 @@ void judge_pier(PierAssessment& p, const RunRecord& run, const Settings& s) {
         empirical::boulder_hertz_force_N(s.boulder_k_c, p.flow.v_m_s, 0.5 * *run.boulder_m);
   }
   p.cross_checks = cross_checks(p, run, s);
+  p.design = design_loads(p, run, s);
   p.rule_inputs = rule_inputs(p, run, scour);
   p.risk = apply_rules(p.rule_inputs);
 }

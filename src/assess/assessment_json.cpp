@@ -56,6 +56,12 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
            100.0 * s.settle.zero_fraction_of_peak, s.settle.marginal_factor)},
       {"not_settled_reasons", L.not_settled_reasons},
       {"amplification", optional_number(L.amplification)},
+      {"unresolved",
+       [&]() -> json {
+         const std::string note = resolution_note(p.resolution, {Quantity::pier_width});
+         return note.empty() ? json(nullptr) : json(note);
+       }()},
+      {"characteristic", true},
   };
   if (!L.static_N) {
     j["static_reason"] =
@@ -122,6 +128,8 @@ json cross_checks_json(const PierAssessment& p) {
                     {"simulated_N", optional_number(c.simulated_N)},
                     {"ratio_simulated_to_estimate", optional_number(c.ratio)},
                     {"empirical", true},
+                    {"resolved", c.unresolved.empty()},
+                    {"unresolved", c.unresolved.empty() ? json(nullptr) : json(c.unresolved)},
                     {"note", c.note}});
   }
   return {
@@ -235,6 +243,100 @@ json verdict_json(const Verdict& v) {
            "(or nothing could be checked), else pass (docs/assessment.md §6, \"The verdict\")"}};
 }
 
+json resolution_json(const PierAssessment& p) {
+  json quantities = json::array();
+  for (const QuantityResolution& q : p.resolution.quantities) {
+    quantities.push_back({{"quantity", q.key},
+                          {"name", q.name},
+                          {"value", optional_number(q.value)},
+                          {"unit", q.unit},
+                          {"needed", q.needed},
+                          {"resolved", q.value ? json(q.resolved) : json(nullptr)},
+                          {"how", q.how},
+                          {"rests_on_it", q.rests_on}});
+  }
+  return {
+      {"pier", p.pier.label},
+      {"judged", !p.resolution.quantities.empty()},
+      {"all_resolved", p.resolution.all_resolved()},
+      {"thresholds",
+       {{"flow_depth_dx", kMinFlowDepth_dx},
+        {"pier_width_dx", kMinPierWidth_dx},
+        {"sample_particles", kMinSampleParticles}}},
+      {"quantities", quantities},
+      {"rule",
+       "a figure resting on an unresolved quantity is marked, and the verdict checks and "
+       "rules built on it are not made (docs/assessment.md, \"Resolution of the inputs\")"},
+      {"advice", p.resolution.all_resolved() ? json(nullptr) : json(std::string(kRefineAdvice))}};
+}
+
+json governing_json(const GoverningLoad& g) {
+  return {{"simulated_N", optional_number(g.simulated_N)},
+          {"empirical_N", optional_number(g.empirical_N)},
+          {"empirical_name", g.empirical_name.empty() ? json(nullptr) : json(g.empirical_name)},
+          {"governs", g.governs},
+          {"why", g.why},
+          {"characteristic_N", optional_number(g.characteristic_N)},
+          {"factor", g.factor},
+          {"design_N", optional_number(g.design_N)},
+          {"unresolved", g.unresolved.empty() ? json(nullptr) : json(g.unresolved)}};
+}
+
+json design_json(const PierAssessment& p) {
+  const DesignLoads& d = p.design;
+  return {{"pier", p.pier.label},
+          {"basis", d.basis},
+          {"factors_given", d.factors_given},
+          {"dynamic_load_factor", d.dynamic_factor},
+          {"static_load_factor", d.static_factor},
+          {"rule",
+           "the simulated figure governs unless it lies below every empirical estimate whose "
+           "inputs are resolved; then the lowest of those governs (docs/assessment.md, \"Design "
+           "loads\")"},
+          {"peak", governing_json(d.peak)},
+          {"static", governing_json(d.static_load)},
+          {"base_shear_peak",
+           {{"characteristic_N", optional_number(d.shear_characteristic_N)},
+            {"design_N", optional_number(d.shear_design_N)}}},
+          {"overturning_moment_peak",
+           {{"characteristic_N_m", optional_number(d.moment_characteristic_N_m)},
+            {"design_N_m", optional_number(d.moment_design_N_m)}}}};
+}
+
+json regime_json(const PierAssessment& p) {
+  const Regime& r = p.regime;
+  const bool known = p.rule_inputs.froude.has_value();
+  json estimate = nullptr;
+  if (r.estimate) {
+    estimate = {{"Re", optional_number(r.estimate->reynolds)},
+                {"v0_m_s", r.estimate->speed_m_s},
+                {"L0_m", r.estimate->depth_m},
+                {"verdict", to_string(r.estimate_verdict)},
+                {"formula",
+                 "Re0 = v0 rho0 L0 / eta_b: v0 the free-fall speed of the release height, L0 = "
+                 "4/9 H0 the Ritter depth of the deepest released column, before the run "
+                 "(docs/scenes.md)"}};
+  }
+  return {
+      {"pier", p.pier.label},
+      {"Re", known ? json(r.reynolds) : json(nullptr)},
+      {"Fr", known ? json(*p.rule_inputs.froude) : json(nullptr)},
+      {"eta_Pa_s", r.eta_Pa_s},
+      {"Re_formula",
+       "Re = v rho h / eta_b (docs/theory.md eq. 24, length = flow depth h): v, h, rho of the "
+       "simulated flow sampled at the pier"},
+      {"verdict", to_string(r.verdict)},
+      {"limits", fmt::format("laminar below {:g}, turbulent above {:g} (docs/theory.md eq. 24)",
+                             material::kLowerCriticalReynolds, material::kUpperCriticalReynolds)},
+      {"resolved", r.unresolved.empty()},
+      {"unresolved", r.unresolved.empty() ? json(nullptr) : json(r.unresolved)},
+      {"estimate", estimate},
+      {"closure", {{"on", r.closure_on}, {"basis", r.closure_basis}}},
+      {"contradicts", r.contradicts},
+      {"comparison", r.comparison},
+      {"note", r.note}};
+}
+
 json reach_json(const PierAssessment& p) {
   const Reach& r = p.reach;
   return {{"pier", p.pier.label},
@@ -262,8 +364,9 @@ json reach_json(const PierAssessment& p) {
 
 json assessment_json(const Assessment& a) {
   const PierAssessment& p = a.main();
-  json reasons = json::array(), recommendations = json::array();
+  json reasons = json::array(), recommendations = json::array(), withheld = json::array();
   for (const Finding& f : p.risk.reasons) reasons.push_back(finding_json(f));
+  for (const Finding& f : p.risk.withheld) withheld.push_back(finding_json(f));
   for (const Finding& f : p.risk.recommendations) recommendations.push_back(finding_json(f));
   json piers = json::array();
   for (const PierAssessment& q : a.piers) {
@@ -303,16 +406,9 @@ json assessment_json(const Assessment& a) {
       {"cross_checks", cross_checks_json(p)},
       {"vacuum_zone", vacuum_json(p, a.wet_threshold_m)},
       {"deposit", deposit_json(p)},
-      {"regime",
-       {{"pier", p.pier.label},
-        {"Re", in.froude ? json(p.regime.reynolds) : json(nullptr)},
-        {"Fr", in.froude ? json(*in.froude) : json(nullptr)},
-        {"eta_Pa_s", p.regime.eta_Pa_s},
-        {"Re_formula", "Re = v rho h / eta_b (docs/theory.md eq. 24, length = flow depth h)"},
-        {"verdict", to_string(p.regime.verdict)},
-        {"limits", fmt::format("laminar below {:g}, turbulent above {:g} (docs/theory.md eq. 24)",
-                               material::kLowerCriticalReynolds, material::kUpperCriticalReynolds)},
-        {"note", p.regime.note}}},
+      {"regime", regime_json(p)},
+      {"resolution", resolution_json(p)},
+      {"design_loads", design_json(p)},
       {"risk",
        {{"blockage", p.risk.blockage},
         {"points", p.risk.points},
@@ -324,7 +420,27 @@ json assessment_json(const Assessment& a) {
         {"required_clearance_empirical_m",
          in.reached ? json(required_clearance_empirical_m(in)) : json(nullptr)},
         {"freeboard_m", kFreeboard_m},
-        {"local_scour_m", in.froude ? json(p.scour_depth_m) : json(nullptr)}}},
+        {"flow_top", in.reached
+                         ? json{{"simulated_m", flow_top(in).simulated_m},
+                                {"empirical_m", optional_number(flow_top(in).empirical_m)},
+                                {"empirical_not_used", flow_top(in).empirical_not_used.empty()
+                                                           ? json(nullptr)
+                                                           : json(flow_top(in).empirical_not_used)},
+                                {"governing_m", flow_top(in).governing_m},
+                                {"governs", flow_top(in).governs},
+                                {"pier_height_m", optional_number(in.pier_height_m)},
+                                {"overtopped", in.pier_height_m.has_value() &&
+                                                   *in.pier_height_m < flow_top(in).governing_m}}
+                         : json(nullptr)},
+        {"casing_height_m", in.reached ? json(casing_height_m(in)) : json(nullptr)},
+        {"local_scour_m", in.froude ? json(p.scour_depth_m) : json(nullptr)},
+        {"local_scour_unresolved",
+         [&]() -> json {
+           const std::string note = resolution_note(
+               p.resolution, {Quantity::flow_depth, Quantity::velocity, Quantity::pier_width});
+           return note.empty() ? json(nullptr) : json(note);
+         }()},
+        {"withheld", withheld}}},
       {"recommendations", recommendations},
   };
 }

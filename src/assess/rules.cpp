@@ -1,5 +1,6 @@
 #include "pierflow/assess/rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -95,17 +96,16 @@ std::vector<Rule> make_table() {
                                     kOpeningOverBoulderMedium);
                }});
 
-  // --- Clearance under the deck.
+  // --- Clearance under the deck, and the pier's own height.
   auto because_clearance = [](const RuleInputs& in) {
-    return fmt::format(
-        "required {:.3g} m = deposit at the pier {:.3g} m + simulated run-up height {:.3g} m + "
-        "freeboard {:g} m (with the empirical run-up 1.6 v^2/2g instead: {:.3g} m)",
-        required_clearance_m(in), in.deposit_at_pier_m, in.runup_height_m, kFreeboard_m,
-        required_clearance_empirical_m(in));
+    return fmt::format("required {:.3g} m = flow top at the pier {:.3g} m ({}) + freeboard {:g} m",
+                       required_clearance_m(in), flow_top(in).governing_m,
+                       flow_top_text(flow_top(in)), kFreeboard_m);
   };
   t.push_back(
       {"clearance-short", Topic::clearance,
-       "deck clearance < deposit + run-up height + freeboard (0.5 m)",
+       "deck clearance < flow top at the pier (deposit + governing run-up height) + freeboard "
+       "(0.5 m)",
        "docs/assessment.md §6; Liang et al. 2021 (docs/assessment.md §9: reserve clearance for "
        "viscous flows); freeboard 0.5 m is a pierflow default, to be set by the governing code",
        0,
@@ -122,7 +122,7 @@ std::vector<Rule> make_table() {
        because_clearance});
   t.push_back(
       {"clearance-sufficient", Topic::clearance,
-       "deck clearance >= deposit + run-up height + freeboard (0.5 m)", "as clearance-short", 0,
+       "deck clearance >= flow top at the pier + freeboard (0.5 m)", "as clearance-short", 0,
        [](const RuleInputs& in) {
          return in.reached && in.deck_clearance_m &&
                 *in.deck_clearance_m >= required_clearance_m(in);
@@ -142,6 +142,29 @@ std::vector<Rule> make_table() {
                                     required_clearance_m(in));
                },
                because_clearance});
+
+  t.push_back(
+      {"pier-overtopped", Topic::clearance,
+       "pier height < flow top at the pier (deposit + governing run-up height)",
+       "docs/assessment.md §6: a flow that rises above the pier's top passes over it, loads its "
+       "top and whatever it carries, and no casing up to the top covers it",
+       0,
+       [](const RuleInputs& in) {
+         return in.reached && in.pier_height_m && *in.pier_height_m < flow_top(in).governing_m;
+       },
+       [](const RuleInputs& in) {
+         return fmt::format(
+             "the flow overtops the pier: it reaches {:.3g} m at the pier, {:.3g} m above its "
+             "top at {:.3g} m; raise the pier (or the deck it carries) above {:.3g} m, or design "
+             "the pier's top and bearings for the overtopping flow",
+             flow_top(in).governing_m, flow_top(in).governing_m - *in.pier_height_m,
+             *in.pier_height_m, flow_top(in).governing_m);
+       },
+       [](const RuleInputs& in) {
+         return fmt::format("pier height {:.3g} m against the flow top {:.3g} m ({})",
+                            *in.pier_height_m, flow_top(in).governing_m,
+                            flow_top_text(flow_top(in)));
+       }});
 
   // --- Foundation and scour.
   t.push_back(
@@ -240,15 +263,23 @@ std::vector<Rule> make_table() {
        "protection)",
        0, [](const RuleInputs& in) { return in.reached; },
        [](const RuleInputs& in) {
+         const FlowTop top = flow_top(in);
+         if (in.pier_height_m && *in.pier_height_m < top.governing_m) {
+           return fmt::format(
+               "fit an anti-collision casing or cushion on the impact face over the pier's whole "
+               "height, {:.3g} m: the flow overtops the pier (it reaches {:.3g} m, {} run-up "
+               "governing), so a casing to the top does not cover it (see pier-overtopped)",
+               casing_height_m(in), top.governing_m, top.governs);
+         }
          return fmt::format(
              "fit an anti-collision casing or cushion on the impact face from the bed up to at "
-             "least {:.3g} m (deposit plus simulated run-up height)",
-             in.deposit_at_pier_m + in.runup_height_m);
+             "least {:.3g} m (deposit plus {} run-up height)",
+             casing_height_m(in), top.governs);
        },
        [](const RuleInputs& in) {
          return fmt::format(
-             "peak load {} on the {} (filtered), run-up height {:.3g} m at the impact face",
-             kN(in.peak_N), in.load_on, in.runup_height_m);
+             "peak load {} on the {} (filtered), flow top {:.3g} m at the impact face ({})",
+             kN(in.peak_N), in.load_on, flow_top(in).governing_m, flow_top_text(flow_top(in)));
        }});
   t.push_back({"protection-nose", Topic::protection,
                "pier nose square (rectangle) or long axis more than 5 deg off the flow",
@@ -282,10 +313,58 @@ std::vector<Rule> make_table() {
          return fmt::format("design boulder {:.3g} m at the approach velocity {:.3g} m/s",
                             *in.boulder_m, in.approach_velocity_m_s);
        }});
+  // What each rule's figures rest on (resolution.hpp): Fr on the flow depth and the velocity,
+  // Re also on the density, the local scour on the flow depth, the velocity and the pier width.
+  const std::vector<Quantity> froude = {Quantity::flow_depth, Quantity::velocity};
+  const std::vector<Quantity> scour = {Quantity::flow_depth, Quantity::velocity,
+                                       Quantity::pier_width};
+  for (Rule& r : t) {
+    if (r.id == "blockage-low-froude") r.rests_on = froude;
+    if (r.id == "blockage-thick-deposit") r.rests_on = {Quantity::flow_depth};
+    if (r.id == "foundation-scour-strengthen") {
+      r.rests_on = {Quantity::flow_depth, Quantity::velocity, Quantity::density};
+    }
+    if (r.id == "foundation-too-shallow" || r.id == "foundation-depth-check" ||
+        r.id == "foundation-depth-unknown") {
+      r.rests_on = scour;
+    }
+    if (r.id == "protection-boulder") r.rests_on = {Quantity::velocity};
+  }
   return t;
 }
 
 }  // namespace
+
+FlowTop flow_top(const RuleInputs& in) {
+  FlowTop top;
+  top.simulated_m = in.deposit_at_pier_m + in.runup_height_m;
+  const std::string note =
+      resolution_note(in.resolution, {Quantity::flow_depth, Quantity::velocity});
+  if (!(in.flow_depth_m > 0.0)) {
+    top.empirical_not_used = "no flow depth was measured upstream of the pier";
+  } else if (!note.empty()) {
+    top.empirical_not_used = note;
+  } else {
+    top.empirical_m = in.deposit_at_pier_m + in.flow_depth_m + in.runup_empirical_m;
+  }
+  top.governs = top.empirical_m && *top.empirical_m > top.simulated_m ? "empirical" : "simulated";
+  top.governing_m = top.governs == "empirical" ? *top.empirical_m : top.simulated_m;
+  return top;
+}
+
+std::string flow_top_text(const FlowTop& top) {
+  const std::string empirical =
+      top.empirical_m
+          ? fmt::format("empirical deposit + h + 1.6 v^2/2g = {:.3g} m", *top.empirical_m)
+          : "empirical run-up not used: " + top.empirical_not_used;
+  return fmt::format("{} run-up governs; simulated deposit + run-up height = {:.3g} m; {}",
+                     top.governs, top.simulated_m, empirical);
+}
+
+double casing_height_m(const RuleInputs& in) {
+  const double top = flow_top(in).governing_m;
+  return in.pier_height_m ? std::min(top, *in.pier_height_m) : top;
+}
 
 std::string_view to_string(FlowRegime regime) {
   return kFlowRegimeNames[static_cast<std::size_t>(regime)];
@@ -311,7 +390,7 @@ const std::vector<Rule>& rule_table() {
 }
 
 double required_clearance_m(const RuleInputs& in) {
-  return in.deposit_at_pier_m + in.runup_height_m + kFreeboard_m;
+  return flow_top(in).governing_m + kFreeboard_m;
 }
 
 double required_clearance_empirical_m(const RuleInputs& in) {
@@ -322,6 +401,11 @@ RiskAssessment apply_rules(const RuleInputs& in) {
   RiskAssessment r;
   for (const Rule& rule : rule_table()) {
     if (!rule.applies(in)) continue;
+    if (const std::string note = resolution_note(in.resolution, rule.rests_on); !note.empty()) {
+      r.withheld.push_back({std::string(rule.id), rule.topic, fmt::format("not applied ({})", note),
+                            rule.because(in)});
+      continue;
+    }
     Finding f{std::string(rule.id), rule.topic, rule.text(in), rule.because(in)};
     if (rule.topic == Topic::blockage) {
       r.points += rule.blockage_points;

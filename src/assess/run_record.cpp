@@ -69,6 +69,70 @@ double grid_time(const report::PlanGrid& grid, const fs::path& file) {
   throw RunDirError(fmt::format("{}: no 't_s = ' note", file.string()));
 }
 
+// A number of `j` at `name`, none where it is absent or not a number (an older run directory).
+std::optional<double> maybe_number(const json& j, std::string_view name) {
+  const auto it = j.find(std::string(name));
+  if (it == j.end() || !it->is_number()) return std::nullopt;
+  return it->get<double>();
+}
+
+std::string maybe_text(const json& j, std::string_view name) {
+  const auto it = j.find(std::string(name));
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+const json& maybe_object(const json& j, std::string_view name) {
+  static const json empty = json::object();
+  const auto it = j.find(std::string(name));
+  return it != j.end() && it->is_object() ? *it : empty;
+}
+
+// The settings and the scene's regime estimate the run recorded, for the echo and the regime.
+void read_inputs(const json& summary, const json& parameters, RunRecord& r) {
+  RunInputs& in = r.inputs;
+  const json& simulation = maybe_object(maybe_object(parameters, "site"), "simulation");
+  in.preset = maybe_text(simulation, "preset");
+  in.dx_from_preset = simulation.value("dx_from_preset", true);
+  in.duration_s = maybe_number(simulation, "duration_s");
+  in.output_interval_s = maybe_number(simulation, "output_interval_s");
+  in.closure_setting = maybe_text(simulation, "turbulence_closure");
+  const json& solver = maybe_object(parameters, "solver");
+  in.kernel = maybe_text(solver, "kernel");
+  in.h_over_dx = maybe_number(solver, "h_over_dx");
+  in.eta_max_Pa_s = maybe_number(solver, "eta_max_Pa_s");
+  in.c0_m_s = maybe_number(solver, "c0_m_s");
+  in.viscous_step = maybe_text(solver, "viscous_step");
+  in.artificial_viscosity_alpha = maybe_number(solver, "artificial_viscosity_alpha");
+  const json& run = maybe_object(summary, "run");
+  if (const auto threads = maybe_number(run, "threads")) in.threads = static_cast<int>(*threads);
+  const json& material = maybe_object(summary, "material");
+  in.friction = maybe_number(material, "friction");
+  in.cohesion_Pa = maybe_number(material, "cohesion_Pa");
+  in.pore_pressure_ratio = maybe_number(material, "pore_pressure_ratio");
+  in.material_sources = maybe_object(material, "sources");
+  const json& estimate = maybe_object(maybe_object(parameters, "scene"), "regime_estimate");
+  if (const auto speed = maybe_number(estimate, "speed_m_s")) {
+    RegimeEstimateRecord e;
+    e.speed_m_s = *speed;
+    e.depth_m = maybe_number(estimate, "depth_m").value_or(0.0);
+    e.reynolds = maybe_number(estimate, "reynolds");
+    r.regime_estimate = e;
+    return;
+  }
+  // A run of an earlier pierflow has the estimate only in the words of the closure's reason.
+  const std::regex words(
+      R"(estimated Re = v0 rho L0 / eta_b = ([-+.eE0-9]+|inf) \([^;]*; )"
+      R"(v0 = ([-+.eE0-9]+) m/s free fall, L0 = ([-+.eE0-9]+) m Ritter depth)");
+  std::smatch m;
+  if (std::regex_search(r.closure_reason, m, words)) {
+    RegimeEstimateRecord e;
+    e.speed_m_s = std::stod(m[2]);
+    e.depth_m = std::stod(m[3]);
+    if (m[1] != "inf") e.reynolds = std::stod(m[1]);
+    r.regime_estimate = e;
+  }
+}
+
 }  // namespace
 
 RunRecord load_run(const fs::path& dir) {
@@ -105,8 +169,10 @@ RunRecord load_run(const fs::path& dir) {
   r.extrapolation_reason = m.value("extrapolation_reason", std::string());
   if (const auto effects = summary.find("effects"); effects != summary.end()) {
     for (const json& e : *effects) {
-      if (e.value("name", std::string()) == "turbulence_closure")
+      if (e.value("name", std::string()) == "turbulence_closure") {
         r.turbulence_closure = e.value("on", false);
+        r.closure_reason = e.value("reason", std::string());
+      }
     }
   }
   for (const json& p : key(summary, "piers", summary_file)) {
@@ -124,6 +190,7 @@ RunRecord load_run(const fs::path& dir) {
   }
   r.cell_m =
       number(key(parameters, "snapshots", parameters_file), "deposit_cell_m", parameters_file);
+  read_inputs(summary, parameters, r);
 
   // Bridge data from the site file as the run read it.
   const fs::path site_file = dir / "site.yaml";
@@ -134,6 +201,8 @@ RunRecord load_run(const fs::path& dir) {
     r.opening_width_m = s.bridge.opening_width_m;
     r.foundation_depth_m = s.bridge.foundation_depth_m;
     r.boulder_m = s.bridge.design_boulder_diameter_m;
+    r.design = s.design;
+    r.site = s;
   } catch (const site::SiteError& e) {
     std::string text =
         fmt::format("{}: the site file of the run is not readable:", site_file.string());

@@ -25,7 +25,8 @@ std::vector<VerdictCheck> make_checks() {
   std::vector<VerdictCheck> t;
   t.push_back(
       {"clearance",
-       "deck clearance >= deposit at the pier + run-up height + freeboard",
+       "deck soffit (clearance) >= flow top at the pier (deposit + governing run-up height) + "
+       "freeboard",
        {"clearance-short"},
        [](const RuleInputs& in) -> std::optional<std::string> {
          if (in.deck_clearance_m) return std::nullopt;
@@ -35,17 +36,39 @@ std::vector<VerdictCheck> make_checks() {
              required_clearance_m(in));
        },
        [](const RuleInputs& in) {
+         const FlowTop top = flow_top(in);
          return fmt::format(
-             "clearance {:.2f} m against {:.2f} m required (deposit {:.3g} m + run-up height "
-             "{:.3g} m + freeboard {:g} m)",
-             *in.deck_clearance_m, required_clearance_m(in), in.deposit_at_pier_m,
-             in.runup_height_m, kFreeboard_m);
+             "clearance {:.2f} m against {:.2f} m required (deposit {:.3g} m + {} run-up height "
+             "{:.3g} m + freeboard {:g} m; {})",
+             *in.deck_clearance_m, required_clearance_m(in), in.deposit_at_pier_m, top.governs,
+             top.governing_m - in.deposit_at_pier_m, kFreeboard_m, flow_top_text(top));
        },
        [](const RuleInputs& in) {
          return fmt::format(
              "raise the deck soffit by {:.2f} m, to {:.2f} m above the bed (or lower the bed and "
              "keep it clear)",
              required_clearance_m(in) - *in.deck_clearance_m, required_clearance_m(in));
+       }});
+  t.push_back(
+      {"pier height",
+       "pier top >= flow top at the pier (deposit + governing run-up height)",
+       {"pier-overtopped"},
+       [](const RuleInputs& in) -> std::optional<std::string> {
+         if (in.pier_height_m) return std::nullopt;
+         return std::string("the pier's height is not known");
+       },
+       [](const RuleInputs& in) {
+         const FlowTop top = flow_top(in);
+         return fmt::format("pier top {:.2f} m above its base against the flow top {:.2f} m ({})",
+                            *in.pier_height_m, top.governing_m, flow_top_text(top));
+       },
+       [](const RuleInputs& in) {
+         const FlowTop top = flow_top(in);
+         return fmt::format(
+             "the flow overtops the pier by {:.2f} m: a pier (or the deck it carries) at least "
+             "{:.2f} m above the bed, or a pier top and bearings designed for the overtopping "
+             "flow",
+             top.governing_m - *in.pier_height_m, top.governing_m);
        }});
   t.push_back(
       {"foundation depth",
@@ -130,6 +153,14 @@ std::vector<VerdictCheck> make_checks() {
              "than {:.2f} m upstream",
              needed, needed - *in.opening_width_m, *in.opening_width_m / kOpeningOverBoulderMedium);
        }});
+  // What each check's figures rest on (resolution.hpp).
+  for (VerdictCheck& c : t) {
+    if (c.id == "foundation depth") {
+      c.rests_on = {Quantity::flow_depth, Quantity::velocity, Quantity::pier_width};
+    }
+    if (c.id == "Froude number") c.rests_on = {Quantity::flow_depth, Quantity::velocity};
+    if (c.id == "deposit at the pier") c.rests_on = {Quantity::flow_depth};
+  }
   // Every rule a check names is a rule of the table.
   for (const VerdictCheck& c : t) {
     for (std::string_view id : c.failing_rules) rule(id);
@@ -160,6 +191,10 @@ Verdict make_verdict(const std::vector<PierVerdictInput>& piers) {
       continue;
     }
     for (const VerdictCheck& c : verdict_checks()) {
+      if (std::string why = rests_on_text(p.inputs.resolution, c.rests_on); !why.empty()) {
+        v.not_checked.push_back({std::string(c.id), p.label, std::move(why)});
+        continue;
+      }
       if (const std::optional<std::string> why = c.unknown(p.inputs)) {
         v.not_checked.push_back({std::string(c.id), p.label, *why});
         continue;

@@ -85,6 +85,69 @@ std::string verdict_html(const assess::Assessment& a) {
   return h + "</div>\n";
 }
 
+// The inputs of the run, near the top: geometry, material, bridge data, settings.
+std::string inputs_html(const assess::Assessment& a) {
+  std::string h = "<h2>Inputs</h2>\n<table>\n";
+  std::string group;
+  for (const detail::EchoRow& r : detail::input_rows(a)) {
+    h += fmt::format("<tr><th>{}</th><th>{}</th><td>{}</td></tr>\n",
+                     r.group == group ? std::string() : escape_xml(r.group), escape_xml(r.label),
+                     escape_xml(r.value));
+    group = r.group;
+  }
+  return h + "</table>\n";
+}
+
+// The quantities the run does not resolve, and what rests on them.
+std::string resolution_html(const assess::Assessment& a) {
+  const std::vector<std::string> lines = detail::unresolved_lines(a.main());
+  if (lines.empty()) return "";
+  std::string h =
+      "<div class=\"warn\"><b>unresolved inputs:</b> the figures marked "
+      "[unresolved] rest on them, and the verdict checks and rules built on them are "
+      "not made; " +
+      escape_xml(std::string(assess::kRefineAdvice)) +
+      " (docs/assessment.md, \"Resolution of the inputs\").<ul>";
+  for (const std::string& l : lines) h += "<li>" + escape_xml(l) + "</li>";
+  return h + "</ul></div>\n";
+}
+
+std::string design_html(const assess::PierAssessment& p) {
+  if (!p.reach.reached) return "";
+  const assess::DesignLoads& d = p.design;
+  std::string h = "<h2>Characteristic and design loads</h2>\n<p>" + escape_xml(d.basis) +
+                  ". The simulated and the empirical loads are characteristic values; the "
+                  "simulated figure governs unless it lies below every empirical estimate whose "
+                  "inputs are resolved, and then the lowest of those governs.</p>\n"
+                  "<table>\n<tr><th>load</th><th>simulated</th><th>empirical</th><th>governs</th>"
+                  "<th>characteristic</th><th>factor</th><th>design</th></tr>\n";
+  for (const assess::GoverningLoad* g : {&d.peak, &d.static_load}) {
+    h += fmt::format(
+        "<tr><td>{} load, {}</td><td>{}</td><td>{}</td><td>{}<br><small>{}</small></td>"
+        "<td>{}</td><td>{:g}</td><td><b>{}</b>{}</td></tr>\n",
+        g->kind, escape_xml(detail::load_name(p)), format_force(g->simulated_N),
+        g->empirical_N ? format_force(g->empirical_N) + " (" + escape_xml(g->empirical_name) + ")"
+                       : std::string("-"),
+        escape_xml(g->governs), escape_xml(g->why), format_force(g->characteristic_N), g->factor,
+        format_force(g->design_N),
+        g->unresolved.empty() ? "" : "<br><small>[" + escape_xml(g->unresolved) + "]</small>");
+  }
+  if (d.shear_design_N) {
+    h += fmt::format(
+        "<tr><td>peak base shear</td><td>{}</td><td>-</td><td>simulated</td><td>{}</td>"
+        "<td>{:g}</td><td><b>{}</b></td></tr>\n",
+        format_force(d.shear_characteristic_N), format_force(d.shear_characteristic_N),
+        d.dynamic_factor, format_force(d.shear_design_N));
+    h += fmt::format(
+        "<tr><td>peak overturning moment</td><td>{}</td><td>-</td><td>simulated</td><td>{}</td>"
+        "<td>{:g}</td><td><b>{}</b></td></tr>\n",
+        detail::optional_number(d.moment_characteristic_N_m, "N m"),
+        detail::optional_number(d.moment_characteristic_N_m, "N m"), d.dynamic_factor,
+        detail::optional_number(d.moment_design_N_m, "N m"));
+  }
+  return h + "</table>\n";
+}
+
 std::string findings_list(const std::vector<assess::Finding>& findings, bool with_because) {
   std::string out = "<ul>\n";
   for (const assess::Finding& f : findings) {
@@ -227,12 +290,17 @@ std::string glance_html(const assess::Assessment& a) {
   const std::string on = detail::load_name(p);
   std::string h = "<div class=\"glance\">\n";
   h += fmt::format(
-      "<div class=\"card\"><h3>Peak load, {} (simulated)</h3><div class=\"big\">{}</div>"
-      "<small>streamwise, {} at t = {:.3g} s; raw maximum {}; whole pier (net) {}</small></div>\n",
+      "<div class=\"card\"><h3>Peak load, {} (simulated, characteristic)</h3><div "
+      "class=\"big\">{}</div>"
+      "<small>streamwise, {} at t = {:.3g} s; raw maximum {}; whole pier (net) {}; design {} "
+      "({} governs, x {:g}){}</small></div>\n",
       escape_xml(on), format_force(L.peak_N), escape_xml(a.settings.filter.kind()), L.peak_time_s,
-      format_force(L.peak_raw_N), format_force(p.net_loads.peak_N));
+      format_force(L.peak_raw_N), format_force(p.net_loads.peak_N),
+      format_force(p.design.peak.design_N), escape_xml(p.design.peak.governs), p.design.peak.factor,
+      escape_xml(detail::unresolved_mark(
+          assess::resolution_note(p.resolution, {assess::Quantity::pier_width}))));
   h += fmt::format(
-      "<div class=\"card\"><h3>Static load, {} (simulated)</h3><div "
+      "<div class=\"card\"><h3>Static load, {} (simulated, characteristic)</h3><div "
       "class=\"big\">{}</div><small>{}; whole pier (net) {}</small></div>\n",
       escape_xml(on), L.static_N ? format_force(L.static_N) : "not settled",
       escape_xml(detail::static_text(L)),
@@ -244,15 +312,25 @@ std::string glance_html(const assess::Assessment& a) {
                              : findings_list(p.risk.reasons, true));
   h += fmt::format(
       "<div class=\"card\"><h3>Amplification and regime</h3><div class=\"big\">{}</div>"
-      "<small>peak / static; Re = {:.3g}, Fr = {:.3g}: {}</small></div>\n",
+      "<small>peak / static; at the pier Re = {:.3g}, Fr = {:.3g}: {}{}; the scene's estimate "
+      "before the run Re0 = {} decided the closure ({})</small></div>\n",
       L.amplification ? fmt::format("{:.3g}", *L.amplification) : "-", p.regime.reynolds,
-      p.regime.froude, escape_xml(std::string(assess::to_string(p.regime.verdict))));
+      p.regime.froude, escape_xml(std::string(assess::to_string(p.regime.verdict))),
+      escape_xml(detail::unresolved_mark(p.regime.unresolved)),
+      p.regime.estimate && p.regime.estimate->reynolds
+          ? fmt::format("{:.3g}", *p.regime.estimate->reynolds)
+          : std::string(p.regime.estimate ? "infinite" : "not recorded"),
+      p.regime.closure_on ? "on" : "off");
   h += fmt::format(
       "<div class=\"card\"><h3>Base shear and overturning moment</h3><div "
       "class=\"big\">{}</div><small>{}</small></div>\n",
       escape_xml(pier_headline(p)), escape_xml(pier_detail(p)));
   h += "<div class=\"card todo\"><h3>What to do</h3>" +
-       findings_list(p.risk.recommendations, true) + "</div>\n</div>\n";
+       findings_list(p.risk.recommendations, true) +
+       (p.risk.withheld.empty() ? std::string()
+                                : "<small>withheld, their figures unresolved:</small>" +
+                                      findings_list(p.risk.withheld, false)) +
+       "</div>\n</div>\n";
   return h;
 }
 
@@ -338,7 +416,10 @@ std::string cross_checks_html(const assess::PierAssessment& p) {
         format_force(c.estimate_N),
         c.simulated_N ? format_force(c.simulated_N) + " (" + c.compared_with + ")" : "-",
         c.ratio ? fmt::format("{:.3g}", *c.ratio) : "-", escape_xml(c.source),
-        c.note.empty() ? "" : "<br><small>" + escape_xml(c.note) + "</small>");
+        (c.note.empty() ? "" : "<br><small>" + escape_xml(c.note) + "</small>") +
+            (c.unresolved.empty()
+                 ? ""
+                 : "<br><small class=\"check-fail\">[" + escape_xml(c.unresolved) + "]</small>"));
   }
   return h + "</table>\n";
 }
@@ -379,11 +460,14 @@ std::string regime_html(const assess::PierAssessment& p) {
   return fmt::format(
       "<h2>Flow regime</h2>\n"
       "<p>Re = v rho h / eta_b = {:.3g} (eta_b = {:g} Pa s, docs/theory.md eq. 24), Fr = v / "
-      "sqrt(g h) = {:.3g}: <b>{}</b> (laminar below {:g}, turbulent above {:g}). {}</p>\n",
+      "sqrt(g h) = {:.3g}: <b>{}</b> (laminar below {:g}, turbulent above {:g}){}. {}</p>\n"
+      "<p>{}{}</p>\n",
       p.regime.reynolds, p.regime.eta_Pa_s, p.regime.froude,
       escape_xml(std::string(assess::to_string(p.regime.verdict))),
       material::kLowerCriticalReynolds, material::kUpperCriticalReynolds,
-      escape_xml(p.regime.note));
+      escape_xml(detail::unresolved_mark(p.regime.unresolved)), escape_xml(p.regime.note),
+      p.regime.contradicts ? "<b>The estimate and the flow at the pier disagree.</b> " : "",
+      escape_xml(p.regime.comparison));
 }
 
 // Every rule that triggered, with the blockage points they add up to.
@@ -391,7 +475,7 @@ std::string risk_html(const assess::PierAssessment& p) {
   std::string h =
       "<h2>Risk and recommendations</h2>\n<table>\n<tr><th>rule</th><th>topic</th><th>what</th>"
       "<th>because</th></tr>\n";
-  for (const auto* list : {&p.risk.reasons, &p.risk.recommendations}) {
+  for (const auto* list : {&p.risk.reasons, &p.risk.recommendations, &p.risk.withheld}) {
     for (const assess::Finding& f : *list) {
       h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
                        escape_xml(f.rule), escape_xml(std::string(assess::to_string(f.topic))),
@@ -435,10 +519,10 @@ std::string footer_html(const assess::Assessment& a) {
 
 std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) {
   const assess::PierAssessment& p = a.main();
-  return head_html(a) + verdict_html(a) + warnings_html(a) + glance_html(a) + provenance_html(p) +
-         key_figures_html(a) + loads_html(a, fig) + cross_checks_html(p) +
-         flow_around_pier_html(a, fig) + regime_html(p) + risk_html(p) + all_piers_html(a) +
-         footer_html(a);
+  return head_html(a) + verdict_html(a) + resolution_html(a) + warnings_html(a) + inputs_html(a) +
+         glance_html(a) + provenance_html(p) + key_figures_html(a) + design_html(p) +
+         loads_html(a, fig) + cross_checks_html(p) + flow_around_pier_html(a, fig) +
+         regime_html(p) + risk_html(p) + all_piers_html(a) + footer_html(a);
 }
 
 std::string run_report_markdown(const assess::Assessment& a) {
@@ -466,7 +550,24 @@ std::string run_report_markdown(const assess::Assessment& a) {
     m += "* not checked: " + check_text(c) + "\n";
   }
   m += "\n";
+  if (const std::vector<std::string> lines = detail::unresolved_lines(p); !lines.empty()) {
+    m += "> **unresolved inputs:** the figures marked [unresolved] rest on them, and the verdict "
+         "checks and rules built on them are not made; " +
+         std::string(assess::kRefineAdvice) + ".\n>\n";
+    for (const std::string& l : lines) m += "> * " + l + "\n";
+    m += "\n";
+  }
   for (const std::string& w : a.warnings) m += "> **warning:** " + w + "\n\n";
+  m += "## Inputs\n\n| | input | value |\n|---|---|---|\n";
+  {
+    std::string group;
+    for (const detail::EchoRow& r : detail::input_rows(a)) {
+      m += "| " + (r.group == group ? std::string() : r.group) + " | " + r.label + " | " + r.value +
+           " |\n";
+      group = r.group;
+    }
+  }
+  m += "\n";
   const std::string on = detail::load_name(p);
   if (!p.reach.reached) {
     m += fmt::format(
@@ -477,12 +578,12 @@ std::string run_report_markdown(const assess::Assessment& a) {
     m += "\n";
   } else {
     m += fmt::format(
-        "* **Peak load, {} (simulated):** {} at t = {:.3g} s ({}); raw maximum {}; whole pier "
-        "(net) {}\n",
+        "* **Peak load, {} (simulated, characteristic):** {} at t = {:.3g} s ({}); raw maximum "
+        "{}; whole pier (net) {}\n",
         on, format_force(L.peak_N), L.peak_time_s, a.settings.filter.kind(),
         format_force(L.peak_raw_N), format_force(p.net_loads.peak_N));
-    m += fmt::format("* **Static load, {} (simulated):** {}; whole pier (net) {}\n", on,
-                     detail::static_text(L),
+    m += fmt::format("* **Static load, {} (simulated, characteristic):** {}; whole pier (net) {}\n",
+                     on, detail::static_text(L),
                      p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled");
     m += fmt::format("* **Base shear and overturning moment:** {}; {}\n", pier_headline(p),
                      pier_detail(p));
@@ -498,6 +599,15 @@ std::string run_report_markdown(const assess::Assessment& a) {
   if (!p.regime.note.empty()) m += "> **model range:** " + p.regime.note + "\n\n";
   m += "## Key figures\n\n| figure | value |\n|---|---|\n";
   for (const detail::Row& r : detail::key_rows(a)) m += "| " + r.label + " | " + r.value + " |\n";
+  if (p.reach.reached) {
+    m += "\n## Characteristic and design loads\n\n" + p.design.basis +
+         ". The simulated and the empirical loads are characteristic values; the simulated figure "
+         "governs unless it lies below every empirical estimate whose inputs are resolved, and "
+         "then the lowest of those governs.\n\n| load | value |\n|---|---|\n";
+    for (const detail::Row& r : detail::design_rows(p)) {
+      m += "| " + r.label + " | " + r.value + " |\n";
+    }
+  }
   m += "\n## Loads\n\n![force](figures/force.svg)\n\n" + load_definitions(p) + "\n\n";
   m += "Filter: " + a.settings.filter.kind() + ".\n\n";
   for (const std::string& r : L.not_settled_reasons) m += "* not settled: " + r + "\n";
@@ -516,18 +626,20 @@ std::string run_report_markdown(const assess::Assessment& a) {
         "| {} | `{}` | {} | {} | {} | {} | {} |\n", c.name, c.formula, c.coefficient,
         format_force(c.estimate_N),
         c.simulated_N ? format_force(c.simulated_N) + " (" + c.compared_with + ")" : "-",
-        c.ratio ? fmt::format("{:.3g}", *c.ratio) : "-", c.source);
+        c.ratio ? fmt::format("{:.3g}", *c.ratio) : "-",
+        c.source + detail::unresolved_mark(c.unresolved));
   }
   m += "\n## Flow around the pier\n\n![impact velocity](figures/velocity.svg)\n\n"
        "![vacuum zone](figures/vacuum.svg)\n\n![run-up](figures/runup.svg)\n\n"
        "![deposit](figures/deposit.svg)\n\n";
   m += fmt::format(
-      "Wet threshold {:.3g} m (one particle per {:.3g} m cell). Regime: Re = {:.3g}, Fr = {:.3g}, "
-      "{}.\n\n## Risk and recommendations\n\n| rule | topic | what | because "
-      "|\n|---|---|---|---|\n",
+      "Wet threshold {:.3g} m (one particle per {:.3g} m cell). Regime at the pier: Re = {:.3g}, "
+      "Fr = {:.3g}, {}{}.\n\n{}\n\n## Risk and recommendations\n\n| rule | topic | what | "
+      "because |\n|---|---|---|---|\n",
       a.wet_threshold_m, a.run.cell_m, p.regime.reynolds, p.regime.froude,
-      assess::to_string(p.regime.verdict));
-  for (const auto* list : {&p.risk.reasons, &p.risk.recommendations}) {
+      assess::to_string(p.regime.verdict), detail::unresolved_mark(p.regime.unresolved),
+      p.regime.comparison);
+  for (const auto* list : {&p.risk.reasons, &p.risk.recommendations, &p.risk.withheld}) {
     for (const assess::Finding& f : *list) {
       m += fmt::format("| {} | {} | {} | {} |\n", f.rule, assess::to_string(f.topic), f.text,
                        f.because);

@@ -165,7 +165,17 @@ TEST_F(Assessed, SummaryHasEveryAssessmentKey) {
               "deposit");
   EXPECT_GT(s["deposit"]["max_thickness_m"].get<double>(), 0.0);
   EXPECT_GT(s["deposit"]["runup_height_m"].get<double>(), 0.0);
-  expect_keys(s["regime"], {"Re", "Fr", "verdict", "note"}, "regime");
+  expect_keys(s["regime"], {"Re", "Fr", "verdict", "note", "estimate", "closure", "comparison"},
+              "regime");
+  // The scene's a-priori estimate reaches the assessment from parameters.json.
+  const json parameters = report::read_json_file(root() / "tiny" / "parameters.json");
+  const json& estimate = parameters["scene"]["regime_estimate"];
+  ASSERT_TRUE(estimate.is_object()) << parameters["scene"];
+  EXPECT_EQ(s["regime"]["estimate"]["Re"], estimate["reynolds"]);
+  EXPECT_EQ(s["regime"]["estimate"]["v0_m_s"], estimate["speed_m_s"]);
+  EXPECT_FALSE(s["regime"]["closure"]["basis"].get<std::string>().empty());
+  expect_keys(s["resolution"], {"quantities", "all_resolved", "thresholds"}, "resolution");
+  expect_keys(s["design_loads"], {"peak", "static", "basis"}, "design_loads");
   const std::set<std::string> verdicts{"laminar", "transitional", "turbulent"};
   EXPECT_TRUE(verdicts.count(s["regime"]["verdict"].get<std::string>()));
   const std::set<std::string> levels{"low", "medium", "high"};

@@ -35,3 +35,4 @@ pierflow_add_test(NAME test_version LABEL unit SOURCES test_version.cpp LIBS pie
 target_compile_definitions(test_version PRIVATE PIERFLOW_PROJECT_VERSION="${PROJECT_VERSION}")
 pierflow_add_test(NAME test_report_svg LABEL unit SOURCES test_report_svg.cpp LIBS pierflow_report)
 pierflow_add_test(NAME test_assess_empirical LABEL unit SOURCES test_assess_empirical.cpp LIBS pierflow_assess)
+pierflow_add_test(NAME test_assess_trust LABEL unit SOURCES test_assess_trust.cpp LIBS pierflow_assess pierflow_pages)

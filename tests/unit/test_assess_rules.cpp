@@ -123,11 +123,17 @@ TEST(Rules, BlockageLevels) {
 }
 
 TEST(Rules, Clearance) {
-  // Required: deposit 0.5 + run-up 2.0 + freeboard 0.5 = 3.0 m.
-  EXPECT_DOUBLE_EQ(required_clearance_m(base()), 3.0);
+  // Required: the flow top + freeboard 0.5 m; the empirical flow top, deposit 0.5 + h 1.0 +
+  // 1.6 v^2/2g 2.0 = 3.5 m, governs over the simulated deposit 0.5 + run-up height 2.0 = 2.5 m.
+  EXPECT_EQ(flow_top(base()).governs, "empirical");
+  EXPECT_DOUBLE_EQ(required_clearance_m(base()), 4.0);
+  RuleInputs simulated = base();
+  simulated.runup_empirical_m = 0.9;  // 2.4 m: the simulated 2.5 m governs
+  EXPECT_EQ(flow_top(simulated).governs, "simulated");
+  EXPECT_DOUBLE_EQ(required_clearance_m(simulated), 3.0);
   RuleInputs short_ = base(), enough = base();
-  short_.deck_clearance_m = 2.99;
-  enough.deck_clearance_m = 3.0;
+  short_.deck_clearance_m = 3.99;
+  enough.deck_clearance_m = 4.0;
   expect_toggles("clearance-short", short_, enough);
   expect_toggles("clearance-sufficient", enough, short_);
   expect_toggles("clearance-reserve", base(), enough);

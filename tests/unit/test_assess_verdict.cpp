@@ -13,7 +13,8 @@ namespace pm = pierflow::material;
 namespace {
 
 // A supercritical flow that leaves a thin deposit, with no bridge data: the Froude number and
-// the deposit pass, the clearance, the foundation and the boulder opening are not checked.
+// the deposit pass, the clearance, the pier height (no height given), the foundation and the
+// boulder opening are not checked.
 RuleInputs base() {
   RuleInputs in;
   in.debris_class = pm::DebrisClass::low_viscous;
@@ -61,7 +62,7 @@ TEST(Verdict, PassesWhatItCanCheckAndListsTheRest) {
   EXPECT_EQ(checks(v.passing), (std::set<std::string>{"Froude number", "deposit at the pier"}));
   std::set<std::string> unchecked;
   for (const NotChecked& c : v.not_checked) unchecked.insert(c.check);
-  EXPECT_EQ(unchecked, (std::set<std::string>{"clearance", "foundation depth",
+  EXPECT_EQ(unchecked, (std::set<std::string>{"clearance", "pier height", "foundation depth",
                                               "opening for the design boulder"}));
   EXPECT_TRUE(v.why.empty());
 }

@@ -21,6 +21,7 @@
 #include "pierflow/assess/footprint.hpp"
 #include "pierflow/assess/loads.hpp"
 #include "pierflow/assess/reach.hpp"
+#include "pierflow/assess/resolution.hpp"
 #include "pierflow/assess/rules.hpp"
 #include "pierflow/assess/signal.hpp"
 #include "pierflow/assess/vacuum_zone.hpp"
@@ -53,6 +54,29 @@ struct SeriesPierLayout {
   std::vector<double> band_edges_z_m;  // height bands of the face pressures, absolute z
 };
 
+// The scene's a-priori estimate of the Reynolds number at the pier, from which the turbulence
+// closure was decided (parameters.json `scene.regime_estimate`; docs/scenes.md): Re0 = v0 rho
+// L0 / eta_b with v0 the free-fall speed of the release height and L0 the Ritter depth 4/9 of
+// the deepest released column.
+struct RegimeEstimateRecord {
+  double speed_m_s = 0.0;          // v0
+  double depth_m = 0.0;            // L0
+  std::optional<double> reynolds;  // none: infinite (an inviscid material)
+};
+
+// The settings and inputs of the run as it recorded them (parameters.json, summary.json), for the
+// reports' input echo; a value an older run directory lacks is empty or absent.
+struct RunInputs {
+  std::string preset;  // quick | standard | fine | paper
+  bool dx_from_preset = true;
+  std::optional<double> duration_s, output_interval_s, h_over_dx, eta_max_Pa_s, c0_m_s;
+  std::string kernel, viscous_step, closure_setting;  // closure: auto | on | off
+  std::optional<double> artificial_viscosity_alpha;
+  std::optional<int> threads;
+  std::optional<double> friction, cohesion_Pa, pore_pressure_ratio;
+  nlohmann::json material_sources;  // mapped | given, per parameter
+};
+
 struct RunRecord {
   std::filesystem::path dir;
   // The pierflow that ran it (summary.json `pierflow`; null for a run of a pierflow before it).
@@ -65,11 +89,18 @@ struct RunRecord {
   bool extrapolated = false;
   std::string extrapolation_reason;
   bool turbulence_closure = false;  // the run carried the Smagorinsky closure (summary effects)
+  std::string closure_reason;       // why (the effect's reason)
+  std::optional<RegimeEstimateRecord> regime_estimate;  // none: not recorded (an older run)
+  RunInputs inputs;
   double dx_m = 0.0, cell_m = 0.0;  // particle spacing and deposit-grid cell, m
   std::size_t particles_fluid = 0, particles_boundary = 0;
   std::vector<PierFootprint> piers;
   // Bridge data of the site file (site.yaml of the run directory).
   std::optional<double> deck_clearance_m, opening_width_m, foundation_depth_m, boulder_m;
+  // The partial factors of the site file's design section (defaults: 1.0, characteristic).
+  site::Design design;
+  // The site file as the run read it (for the input echo); none where it was not read.
+  std::optional<site::Site> site;
   // The pier series (empty when the scene has no pier).
   std::filesystem::path series_file;
   std::vector<std::string> columns;
@@ -105,6 +136,9 @@ struct FlowAtPier {
   double rho_kg_m3 = 0.0;  // fluid density near the impact face
   double grid_time_s = 0.0;
   std::string h_how, rho_how, v_how;
+  // Fluid particles within the face band on the snapshot nearest the time the velocity was
+  // taken, and behind the density; none where no snapshot was there to count them.
+  std::optional<std::size_t> v_particles, rho_particles;
 };
 
 struct CrossCheck {
@@ -114,12 +148,47 @@ struct CrossCheck {
   double estimate_N = 0.0;
   std::optional<double> simulated_N, ratio;  // ratio = simulated / estimate
   std::string note;
+  std::vector<Quantity> rests_on;  // what its inputs rest on
+  std::string unresolved;          // the resolution note where one is unresolved; "" otherwise
 };
 
 struct Regime {
   double reynolds = 0.0, froude = 0.0, eta_Pa_s = 0.0;
   FlowRegime verdict = FlowRegime::none;
-  std::string note;     // plain words when the laminar Bingham model is out of range
+  std::string note;        // plain words when the laminar Bingham model is out of range
+  std::string unresolved;  // the resolution note of Re and Fr; "" when resolved
+  // The scene's estimate before the run, which decided the closure, beside the figure of the
+  // simulated flow at the pier: what each is computed from, and why they differ.
+  std::optional<RegimeEstimateRecord> estimate;
+  FlowRegime estimate_verdict = FlowRegime::none;
+  bool closure_on = false;
+  std::string closure_basis;  // the closure decision's reason as the run recorded it
+  std::string comparison;     // both figures in words
+  bool contradicts = false;   // the two figures fall in different regimes
+};
+
+// One characteristic load beside its design value (docs/assessment.md, "Design loads").
+struct GoverningLoad {
+  std::string kind;  // "peak" | "static"
+  std::optional<double> simulated_N;
+  std::optional<double> empirical_N;  // the empirical figure it is weighed against
+  std::string empirical_name;
+  std::string governs;  // "simulated" | "empirical" | "none"
+  std::optional<double> characteristic_N;
+  double factor = 1.0;
+  std::optional<double> design_N;
+  std::string why;         // why that one governs
+  std::string unresolved;  // the resolution note of the governing figure; "" when resolved
+};
+
+struct DesignLoads {
+  bool factors_given = false;  // the site file has a design section
+  double dynamic_factor = 1.0, static_factor = 1.0;
+  GoverningLoad peak, static_load;
+  // Simulated only, factored by the dynamic factor; none without a series of format 2.
+  std::optional<double> shear_characteristic_N, shear_design_N;
+  std::optional<double> moment_characteristic_N_m, moment_design_N_m;
+  std::string basis;  // "characteristic (no design section: factor 1.0)" or the factors
 };
 
 struct DepositFigures {
@@ -179,6 +248,8 @@ struct PierAssessment {
   Regime regime;
   double scour_depth_m = 0.0;
   std::optional<double> boulder_force_N;
+  Resolution resolution;
+  DesignLoads design;
   RuleInputs rule_inputs;
   RiskAssessment risk;
 };

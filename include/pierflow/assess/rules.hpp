@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pierflow/assess/empirical.hpp"
+#include "pierflow/assess/resolution.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/site/site.hpp"
 
@@ -40,6 +41,12 @@ struct RuleInputs {
   double runup_height_m = 0.0;          // simulated, above the bed
   double runup_empirical_m = 0.0;       // 1.6 v^2 / (2 g), above the flow surface
   double deposit_at_pier_m = 0.0;
+  // The pier's height above its base (the site's piers[].height_m); none: not known, and the
+  // pier-height check is not made.
+  std::optional<double> pier_height_m;
+  // Whether the flow depth, the velocity and density samples and the pier width are resolved
+  // (resolution.hpp); empty: not judged, all taken as resolved.
+  Resolution resolution;
   bool wake_formed = false;
   std::optional<double> wake_closes_at_s;
   double pier_width_m = 0.0;   // normal to the flow
@@ -65,6 +72,9 @@ struct Rule {
   std::function<bool(const RuleInputs&)> applies;
   std::function<std::string(const RuleInputs&)> text;     // what to do / what it means
   std::function<std::string(const RuleInputs&)> because;  // the figure that triggered it
+  // The quantities its figures rest on: where one is unresolved the rule is withheld, not
+  // applied (resolution.hpp).
+  std::vector<Quantity> rests_on = {};
 };
 
 // Constants of the rules (their sources are in the table and docs/assessment.md).
@@ -79,10 +89,29 @@ inline constexpr int kBlockageHighPoints = 3;
 // The rule table, in the order reports list it.
 const std::vector<Rule>& rule_table();
 
-// Required clear height under the deck: deposit at the pier + simulated run-up height +
-// freeboard, m; and the same with the empirical run-up (flow depth + 1.6 v^2 / 2g) instead.
+// The top of the flow at the pier above the bed, from the simulated and the empirical run-up
+// (docs/assessment.md §4): simulated = deposit at the pier + simulated run-up height; empirical
+// = deposit + flow depth h + 1.6 v^2 / 2g, usable only where h was measured and h and the
+// velocity sample are resolved. The larger usable one governs (with one empirical estimate, the
+// simulated figure governs unless it lies below it).
+struct FlowTop {
+  double simulated_m = 0.0;
+  std::optional<double> empirical_m;  // none where not usable
+  std::string empirical_not_used;     // why not, where not
+  double governing_m = 0.0;
+  std::string governs;  // "simulated" | "empirical"
+};
+FlowTop flow_top(const RuleInputs& in);
+// "simulated run-up governs (deposit 0.11 m + run-up height 0.20 m = 0.31 m; empirical 0.25 m)"
+std::string flow_top_text(const FlowTop& top);
+
+// Required clear height under the deck: the governing flow top + freeboard, m; and the same with
+// the empirical run-up (deposit + flow depth + 1.6 v^2 / 2g + freeboard) whether usable or not.
 double required_clearance_m(const RuleInputs& in);
 double required_clearance_empirical_m(const RuleInputs& in);
+// Height of the casing the protection-casing rule asks for: the governing flow top, at most the
+// pier's height.
+double casing_height_m(const RuleInputs& in);
 
 struct Finding {
   std::string rule;  // id
@@ -97,6 +126,9 @@ struct RiskAssessment {
   int points = 0;
   std::vector<Finding> reasons;          // the blockage rules that triggered
   std::vector<Finding> recommendations;  // clearance, foundation and protection rules
+  // Rules that would trigger but rest on an unresolved quantity: not applied, no points; `text`
+  // says what was withheld, `because` why (resolution.hpp).
+  std::vector<Finding> withheld;
 };
 
 RiskAssessment apply_rules(const RuleInputs& inputs);

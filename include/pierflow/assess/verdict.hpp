@@ -31,6 +31,9 @@ struct VerdictCheck {
   std::function<std::string(const RuleInputs&)> figures;
   // What it would take to pass (asked only of a failing check).
   std::function<std::string(const RuleInputs&)> to_pass;
+  // The quantities its figures rest on: where one is unresolved the check is not made
+  // (resolution.hpp), and not_checked says which, by how much, and what to do.
+  std::vector<Quantity> rests_on = {};
 };
 
 // The checks, in the order the reports list them.
