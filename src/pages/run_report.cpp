@@ -159,6 +159,18 @@ std::string findings_list(const std::vector<assess::Finding>& findings, bool wit
   return out + "</ul>\n";
 }
 
+// The rules not applied because their figures are unresolved, each with its id.
+std::string withheld_list(const std::vector<assess::Finding>& withheld) {
+  if (withheld.empty()) return "";
+  std::string out = "<small>withheld, their figures unresolved:</small><ul>\n";
+  for (const assess::Finding& f : withheld) {
+    out += fmt::format("<li><b>{}</b> ({}): {}</li>\n",
+                       escape_xml(std::string(assess::to_string(f.topic))), escape_xml(f.rule),
+                       escape_xml(f.text));
+  }
+  return out + "</ul>\n";
+}
+
 // The whole pier's figures in one line: "peak base shear, peak moment".
 std::string pier_headline(const assess::PierAssessment& p) {
   const assess::PierLoadFigures& f = p.pier_loads;
@@ -326,10 +338,7 @@ std::string glance_html(const assess::Assessment& a) {
       "class=\"big\">{}</div><small>{}</small></div>\n",
       escape_xml(pier_headline(p)), escape_xml(pier_detail(p)));
   h += "<div class=\"card todo\"><h3>What to do</h3>" +
-       findings_list(p.risk.recommendations, true) +
-       (p.risk.withheld.empty() ? std::string()
-                                : "<small>withheld, their figures unresolved:</small>" +
-                                      findings_list(p.risk.withheld, false)) +
+       findings_list(p.risk.recommendations, true) + withheld_list(p.risk.withheld) +
        "</div>\n</div>\n";
   return h;
 }
@@ -592,6 +601,9 @@ std::string run_report_markdown(const assess::Assessment& a) {
     m += "\n* **What to do:**\n";
     for (const assess::Finding& f : p.risk.recommendations) {
       m += fmt::format("  * {}: {} (because {})\n", assess::to_string(f.topic), f.text, f.because);
+    }
+    for (const assess::Finding& f : p.risk.withheld) {
+      m += fmt::format("  * withheld, {} ({}): {}\n", assess::to_string(f.topic), f.rule, f.text);
     }
   }
   m += "\nSimulated: force and velocity series, vacuum zone, deposit, run-up. Empirical (not "

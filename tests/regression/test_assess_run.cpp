@@ -186,6 +186,14 @@ TEST_F(Assessed, SummaryHasEveryAssessmentKey) {
     expect_keys(r, {"topic", "text", "because"}, "recommendation");
     topics.insert(r["topic"].get<std::string>());
   }
+  // The foundation rules rest on the flow depth and the velocity: at the tiny tank's spacing they
+  // may be withheld as unresolved, and are then listed in risk.withheld instead.
+  for (const json& r : s["risk"]["withheld"]) {
+    expect_keys(r, {"rule", "topic", "text", "because"}, "withheld rule");
+    EXPECT_EQ(r["text"].get<std::string>().rfind("not applied (unresolved: rests on ", 0), 0u) << r;
+    // (a withheld blockage rule is a reason, not a recommendation)
+    if (r["topic"] != "blockage") topics.insert(r["topic"].get<std::string>());
+  }
   EXPECT_EQ(topics, (std::set<std::string>{"clearance", "foundation", "protection"}));
   EXPECT_TRUE(fs::exists(run_dir() / "report.html"));
   EXPECT_TRUE(fs::exists(run_dir() / "report.md"));
