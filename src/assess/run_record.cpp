@@ -249,7 +249,8 @@ RunRecord load_run(const fs::path& dir) {
   if (fs::exists(pvd)) {
     try {
       for (const report::PvdFileEntry& e : report::read_pvd_file(pvd)) {
-        r.snapshots.push_back({e.time_s, e.file, {}});
+        // part 0 is the snapshot of each time; part 1 the fixed boundary, the same at every time
+        if (e.part == 0) r.snapshots.push_back({e.time_s, e.file, {}});
       }
     } catch (const std::exception& e) {
       throw RunDirError(e.what());

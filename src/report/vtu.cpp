@@ -130,6 +130,51 @@ std::string xml_escape(std::string_view text) {
   return escaped;
 }
 
+std::string_view type_name(VtuValueType type) {
+  switch (type) {
+    case VtuValueType::float32:
+      return "Float32";
+    case VtuValueType::float64:
+      return "Float64";
+    case VtuValueType::uint8:
+      return "UInt8";
+    case VtuValueType::uint16:
+      return "UInt16";
+    case VtuValueType::uint32:
+      return "UInt32";
+    case VtuValueType::int32:
+      break;
+  }
+  return "Int32";
+}
+
+std::size_t type_size(VtuValueType type) {
+  switch (type) {
+    case VtuValueType::float64:
+      return 8;
+    case VtuValueType::uint8:
+      return 1;
+    case VtuValueType::uint16:
+      return 2;
+    default:
+      return 4;
+  }
+}
+
+// The text of a DataArray element around its base64 data, and the data's length: one function
+// for the writer and for vtu_file_bytes(), so that the size is the size written.
+std::string array_head(std::string_view indent, std::string_view type,
+                       std::string_view attributes) {
+  return fmt::format("{}<DataArray type=\"{}\"{} format=\"binary\">\n{}  ", indent, type,
+                     attributes, indent);
+}
+std::string array_tail(std::string_view indent) {
+  return fmt::format("\n{}</DataArray>\n", indent);
+}
+std::uintmax_t base64_chars(std::uintmax_t bytes) {
+  return 4 * ((bytes + 2) / 3);
+}
+
 // One DataArray element: `count` values of type T, value k given by get(k), in binary format.
 // `attributes` holds Name / NumberOfComponents / NumberOfTuples as needed.
 template <typename T, typename Get>
@@ -141,9 +186,7 @@ void write_data_array(std::ostream& out, std::string_view indent, std::string_vi
                     attributes, count));
   }
   const std::size_t bytes = count * sizeof(T);
-  out << indent << "<DataArray type=\"" << vtk_type_name<T>() << '"' << attributes
-      << " format=\"binary\">\n"
-      << indent << "  ";
+  out << array_head(indent, vtk_type_name<T>(), attributes);
   Base64Writer base64(out);
   std::array<unsigned char, 4> header{};
   store_little_endian(header.data(), static_cast<std::uint32_t>(bytes));
@@ -158,16 +201,16 @@ void write_data_array(std::ostream& out, std::string_view indent, std::string_vi
     base64.write(block.data(), n * sizeof(T));
   }
   base64.finish();
-  out << '\n' << indent << "</DataArray>\n";
+  out << array_tail(indent);
 }
 
-// Interleaved 3-vector from three component arrays, written as T.
-template <typename T>
+// Interleaved 3-vector of the points `at(0) .. at(n - 1)` from three component arrays, as T.
+template <typename T, typename At>
 void write_vector_array(std::ostream& out, std::string_view indent, std::string_view attributes,
-                        std::span<const double> x, std::span<const double> y,
+                        std::size_t n, At at, std::span<const double> x, std::span<const double> y,
                         std::span<const double> z) {
-  write_data_array<T>(out, indent, attributes, 3 * x.size(), [&](std::size_t k) {
-    const std::size_t i = k / 3;
+  write_data_array<T>(out, indent, attributes, 3 * n, [&](std::size_t k) {
+    const std::size_t i = at(k / 3);
     switch (k % 3) {
       case 0:
         return x[i];
@@ -182,15 +225,25 @@ void write_vector_array(std::ostream& out, std::string_view indent, std::string_
 std::string name_attribute(std::string_view name) {
   return fmt::format(" Name=\"{}\"", xml_escape(name));
 }
+std::string vector_attributes(std::string_view name) {
+  return name_attribute(name) + " NumberOfComponents=\"3\"";
+}
 
 void check_points(const VtuPoints& points) {
-  const std::size_t n = points.size();
+  const std::size_t n = points.x_m.size();  // elements of the input arrays
   if (points.y_m.size() != n || points.z_m.size() != n) {
     throw std::invalid_argument(
         fmt::format("VTU positions: {} x, {} y, {} z", n, points.y_m.size(), points.z_m.size()));
   }
-  if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-    throw std::invalid_argument(fmt::format("VTU: {} points exceed the Int32 cell index", n));
+  if (points.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::invalid_argument(
+        fmt::format("VTU: {} points exceed the Int32 cell index", points.size()));
+  }
+  for (const std::uint32_t i : points.selection) {
+    if (i >= n) {
+      throw std::invalid_argument(
+          fmt::format("VTU selection: index {} of arrays of {} values", i, n));
+    }
   }
   std::vector<std::string_view> names;
   const auto check = [&](std::string_view name, std::size_t size) {
@@ -217,27 +270,57 @@ void check_points(const VtuPoints& points) {
   }
 }
 
+// The document's fixed text, shared by the writer and vtu_file_bytes().
+constexpr std::string_view kPreamble =
+    "<?xml version=\"1.0\"?>\n"
+    "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+    "header_type=\"UInt32\">\n"
+    "  <UnstructuredGrid>\n";
+constexpr std::string_view kFieldDataOpen = "    <FieldData>\n";
+constexpr std::string_view kFieldDataClose = "    </FieldData>\n";
+constexpr std::string_view kTimeIndent = "      ";
+constexpr std::string_view kTimeAttributes = " Name=\"TimeValue\" NumberOfTuples=\"1\"";
+constexpr std::string_view kField = "        ";
+constexpr std::string_view kPointDataOpen = "      <PointData>\n";
+constexpr std::string_view kPointDataClose = "      </PointData>\n";
+constexpr std::string_view kPointsOpen = "      <Points>\n";
+constexpr std::string_view kPointsClose = "      </Points>\n";
+constexpr std::string_view kPointsAttributes = " Name=\"Points\" NumberOfComponents=\"3\"";
+constexpr std::string_view kCellsOpen = "      <Cells>\n";
+constexpr std::string_view kConnectivity = " Name=\"connectivity\"";
+constexpr std::string_view kOffsets = " Name=\"offsets\"";
+constexpr std::string_view kTypes = " Name=\"types\"";
+constexpr std::string_view kClosing =
+    "      </Cells>\n"
+    "    </Piece>\n"
+    "  </UnstructuredGrid>\n"
+    "</VTKFile>\n";
+
+std::string piece_open(std::size_t n) {
+  return fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
+}
+
 }  // namespace
 
 void write_vtu(std::ostream& out, const VtuPoints& points) {
   check_points(points);
   const std::size_t n = points.size();
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt32\">\n"
-         "  <UnstructuredGrid>\n";
+  const std::span<const std::uint32_t> selection = points.selection;
+  const auto at = [selection](std::size_t k) -> std::size_t {
+    return selection.empty() ? k : selection[k];
+  };
+  out << kPreamble;
   if (points.time_s) {
-    out << "    <FieldData>\n";
-    write_data_array<double>(out, "      ", " Name=\"TimeValue\" NumberOfTuples=\"1\"", 1,
+    out << kFieldDataOpen;
+    write_data_array<double>(out, kTimeIndent, kTimeAttributes, 1,
                              [&](std::size_t) { return *points.time_s; });
-    out << "    </FieldData>\n";
+    out << kFieldDataClose;
   }
-  out << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n";
+  out << piece_open(n);
 
-  constexpr std::string_view kField = "        ";
-  out << "      <PointData>\n";
+  out << kPointDataOpen;
   for (const VtuScalarField& f : points.scalars) {
-    const auto get = [&f](std::size_t i) { return f.values[i]; };
+    const auto get = [&f, &at](std::size_t k) { return f.values[at(k)]; };
     if (f.precision == FloatPrecision::float32) {
       write_data_array<float>(out, kField, name_attribute(f.name), n, get);
     } else {
@@ -245,11 +328,11 @@ void write_vtu(std::ostream& out, const VtuPoints& points) {
     }
   }
   for (const VtuVectorField& f : points.vectors) {
-    const std::string attributes = name_attribute(f.name) + " NumberOfComponents=\"3\"";
+    const std::string attributes = vector_attributes(f.name);
     if (f.precision == FloatPrecision::float32) {
-      write_vector_array<float>(out, kField, attributes, f.x, f.y, f.z);
+      write_vector_array<float>(out, kField, attributes, n, at, f.x, f.y, f.z);
     } else {
-      write_vector_array<double>(out, kField, attributes, f.x, f.y, f.z);
+      write_vector_array<double>(out, kField, attributes, n, at, f.x, f.y, f.z);
     }
   }
   for (const VtuIntegerField& f : points.integers) {
@@ -257,34 +340,86 @@ void write_vtu(std::ostream& out, const VtuPoints& points) {
         [&](auto values) {
           using T = typename decltype(values)::value_type;
           write_data_array<T>(out, kField, name_attribute(f.name), n,
-                              [values](std::size_t i) { return values[i]; });
+                              [values, &at](std::size_t k) { return values[at(k)]; });
         },
         f.values);
   }
-  out << "      </PointData>\n";
+  out << kPointDataClose;
 
-  out << "      <Points>\n";
+  out << kPointsOpen;
   if (points.position_precision == FloatPrecision::float32) {
-    write_vector_array<float>(out, kField, " Name=\"Points\" NumberOfComponents=\"3\"", points.x_m,
-                              points.y_m, points.z_m);
+    write_vector_array<float>(out, kField, kPointsAttributes, n, at, points.x_m, points.y_m,
+                              points.z_m);
   } else {
-    write_vector_array<double>(out, kField, " Name=\"Points\" NumberOfComponents=\"3\"", points.x_m,
-                               points.y_m, points.z_m);
+    write_vector_array<double>(out, kField, kPointsAttributes, n, at, points.x_m, points.y_m,
+                               points.z_m);
   }
-  out << "      </Points>\n";
+  out << kPointsClose;
 
   // One vertex cell per point: cell i is point i.
-  out << "      <Cells>\n";
-  write_data_array<std::int32_t>(out, kField, " Name=\"connectivity\"", n,
-                                 [](std::size_t i) { return i; });
-  write_data_array<std::int32_t>(out, kField, " Name=\"offsets\"", n,
-                                 [](std::size_t i) { return i + 1; });
-  write_data_array<std::uint8_t>(out, kField, " Name=\"types\"", n,
-                                 [](std::size_t) { return kVtkVertex; });
-  out << "      </Cells>\n"
-         "    </Piece>\n"
-         "  </UnstructuredGrid>\n"
-         "</VTKFile>\n";
+  out << kCellsOpen;
+  write_data_array<std::int32_t>(out, kField, kConnectivity, n, [](std::size_t i) { return i; });
+  write_data_array<std::int32_t>(out, kField, kOffsets, n, [](std::size_t i) { return i + 1; });
+  write_data_array<std::uint8_t>(out, kField, kTypes, n, [](std::size_t) { return kVtkVertex; });
+  out << kClosing;
+}
+
+VtuLayout layout_of(const VtuPoints& points) {
+  VtuLayout layout;
+  layout.points = points.size();
+  layout.position_precision = points.position_precision;
+  layout.time = points.time_s.has_value();
+  const auto floating = [](FloatPrecision p) {
+    return p == FloatPrecision::float32 ? VtuValueType::float32 : VtuValueType::float64;
+  };
+  for (const VtuScalarField& f : points.scalars) {
+    layout.fields.push_back({f.name, floating(f.precision), 1});
+  }
+  for (const VtuVectorField& f : points.vectors) {
+    layout.fields.push_back({f.name, floating(f.precision), 3});
+  }
+  for (const VtuIntegerField& f : points.integers) {
+    const VtuValueType type = std::visit(
+        [](auto values) {
+          using T = typename decltype(values)::value_type;
+          if constexpr (std::is_same_v<T, std::uint8_t>) return VtuValueType::uint8;
+          if constexpr (std::is_same_v<T, std::uint16_t>) return VtuValueType::uint16;
+          if constexpr (std::is_same_v<T, std::uint32_t>) return VtuValueType::uint32;
+          return VtuValueType::int32;
+        },
+        f.values);
+    layout.fields.push_back({f.name, type, 1});
+  }
+  return layout;
+}
+
+std::uintmax_t vtu_file_bytes(const VtuLayout& layout) {
+  const std::uintmax_t n = layout.points;
+  const auto array_bytes = [](std::string_view indent, VtuValueType type,
+                              std::string_view attributes, std::uintmax_t count) {
+    return array_head(indent, type_name(type), attributes).size() +
+           base64_chars(4 + count * type_size(type)) + array_tail(indent).size();
+  };
+  std::uintmax_t bytes = kPreamble.size() + piece_open(layout.points).size();
+  if (layout.time) {
+    bytes += kFieldDataOpen.size() + kFieldDataClose.size() +
+             array_bytes(kTimeIndent, VtuValueType::float64, kTimeAttributes, 1);
+  }
+  bytes += kPointDataOpen.size() + kPointDataClose.size();
+  for (const VtuFieldLayout& f : layout.fields) {
+    const std::string attributes =
+        f.components == 3 ? vector_attributes(f.name) : name_attribute(f.name);
+    bytes += array_bytes(kField, f.type, attributes, f.components * n);
+  }
+  const VtuValueType position = layout.position_precision == FloatPrecision::float32
+                                    ? VtuValueType::float32
+                                    : VtuValueType::float64;
+  bytes += kPointsOpen.size() + kPointsClose.size() +
+           array_bytes(kField, position, kPointsAttributes, 3 * n);
+  bytes += kCellsOpen.size() + array_bytes(kField, VtuValueType::int32, kConnectivity, n) +
+           array_bytes(kField, VtuValueType::int32, kOffsets, n) +
+           array_bytes(kField, VtuValueType::uint8, kTypes, n) + kClosing.size();
+  return bytes;
 }
 
 void write_vtu_file(const std::filesystem::path& path, const VtuPoints& points) {
@@ -294,12 +429,19 @@ void write_vtu_file(const std::filesystem::path& path, const VtuPoints& points) 
   file.commit();
 }
 
-PvdIndex::PvdIndex(std::filesystem::path pvd_path) : path_(std::move(pvd_path)) {
-  write();
-}
+PvdIndex::PvdIndex(std::filesystem::path pvd_path, std::vector<std::filesystem::path> static_parts)
+    : PvdIndex(std::move(pvd_path), {}, std::move(static_parts)) {}
 
-PvdIndex::PvdIndex(std::filesystem::path pvd_path, std::vector<PvdEntry> entries)
-    : path_(std::move(pvd_path)) {
+PvdIndex::PvdIndex(std::filesystem::path pvd_path, std::vector<PvdEntry> entries,
+                   std::vector<std::filesystem::path> static_parts)
+    : path_(std::move(pvd_path)), static_parts_(std::move(static_parts)) {
+  for (const std::filesystem::path& file : static_parts_) {
+    if (file.empty() || file.is_absolute()) {
+      throw std::invalid_argument(
+          fmt::format("{}: part '{}' must be relative to the index's directory", path_.string(),
+                      file.string()));
+    }
+  }
   for (PvdEntry& entry : entries) {
     check_entry(entry.time_s, entry.file);
     entries_.push_back(std::move(entry));
@@ -352,6 +494,10 @@ void PvdIndex::write() const {
   for (const PvdEntry& entry : entries_) {
     fmt::format_to(text, "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
                    entry.time_s, xml_escape(entry.file.generic_string()));
+    for (std::size_t k = 0; k < static_parts_.size(); ++k) {
+      fmt::format_to(text, "    <DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"/>\n",
+                     entry.time_s, k + 1, xml_escape(static_parts_[k].generic_string()));
+    }
   }
   fmt::format_to(text,
                  "  </Collection>\n"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -183,7 +184,16 @@ std::vector<PvdFileEntry> read_pvd_file(const std::filesystem::path& path) {
     const std::string_view t = attribute(tag, "timestep");
     const std::string_view f = attribute(tag, "file");
     if (t.empty() || f.empty()) fail(path, "DataSet without timestep or file");
-    entries.push_back({std::stod(std::string(t)), path.parent_path() / std::string(f)});
+    const std::string_view part = attribute(tag, "part");
+    int part_number = 0;
+    if (!part.empty()) {
+      const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), part_number);
+      if (ec != std::errc() || end != part.data() + part.size() || part_number < 0) {
+        fail(path, fmt::format("DataSet part '{}' is not a whole number", part));
+      }
+    }
+    entries.push_back(
+        {std::stod(std::string(t)), path.parent_path() / std::string(f), part_number});
     at = end;
   }
   return entries;

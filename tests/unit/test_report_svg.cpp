@@ -69,4 +69,16 @@ TEST(VtuRead, ReadsBackPositionsAndFields) {
   ASSERT_EQ(entries.size(), 1u);
   EXPECT_EQ(entries[0].time_s, 0.75);
   EXPECT_EQ(entries[0].file, dir.path() / "s.vtu");
+  EXPECT_EQ(entries[0].part, 0);
+  // An index with a static part: each time lists the snapshot (part 0), then the part.
+  PvdIndex with_parts(dir / "parts.pvd", {"boundary.vtu"});
+  with_parts.add(0.75, "s.vtu");
+  with_parts.add(1.5, "s.vtu");
+  const auto parts = read_pvd_file(dir / "parts.pvd");
+  ASSERT_EQ(parts.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(parts[k].part, static_cast<int>(k % 2));
+    EXPECT_EQ(parts[k].time_s, k < 2 ? 0.75 : 1.5);
+    EXPECT_EQ(parts[k].file, dir.path() / (k % 2 == 0 ? "s.vtu" : "boundary.vtu"));
+  }
 }

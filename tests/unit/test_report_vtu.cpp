@@ -438,6 +438,69 @@ TEST(ReportVtu, InconsistentInputIsRejectedAndNoFileIsLeft) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+TEST(ReportVtu, SelectionWritesTheListedPointsInItsOrder) {
+  const Snapshot s;
+  VtuPoints pts = s.points();
+  const std::vector<std::uint32_t> selection = {2, 0};
+  pts.selection = selection;
+  EXPECT_EQ(pts.size(), 2U);
+  const Element root = parse_vtu(pts);
+  EXPECT_EQ(root.only("Piece").attribute("NumberOfPoints"), "2");
+  EXPECT_EQ(values_of<double>(root.only("Points").only("DataArray"), "Float64", 3),
+            (std::vector<double>{-2.25, 0.3, 3.0, 0.0, 0.1, 1e-3}));
+  EXPECT_EQ(values_of<std::uint8_t>(array_named(root, "kind"), "UInt8", 1),
+            (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_EQ(values_of<std::uint32_t>(array_named(root, "id"), "UInt32", 1),
+            (std::vector<std::uint32_t>{0, 7}));
+  EXPECT_EQ(values_of<double>(array_named(root, "p_Pa"), "Float64", 1),
+            (std::vector<double>{-5.0, 101325.0}));
+  EXPECT_EQ(values_of<float>(array_named(root, "v_m_s"), "Float32", 3),
+            (std::vector<float>{3.0F, -3.0F, 0.3F, 1.0F, -1.0F, 0.1F}));
+  EXPECT_EQ(values_of<std::int32_t>(array_named(root, "connectivity"), "Int32", 1),
+            (std::vector<std::int32_t>{0, 1}));
+  const std::vector<std::uint32_t> outside = {0, 3};
+  pts.selection = outside;
+  std::ostringstream out;
+  EXPECT_THROW(write_vtu(out, pts), std::invalid_argument);
+}
+
+// vtu_file_bytes() is the size of the document write_vtu() writes, for any count of points
+// (each base64 tail length), with and without a time, a selection or Float32 positions.
+TEST(ReportVtu, FileBytesAreThoseWritten) {
+  for (const std::size_t n : {0, 1, 2, 3, 4, 5, 1000, 4097}) {
+    std::vector<double> a(n), b(n), c(n);
+    std::vector<std::uint8_t> k(n);
+    std::vector<std::uint16_t> g(n);
+    std::vector<std::uint32_t> id(n), every_other;
+    for (std::size_t i = 0; i < n; ++i) {
+      a[i] = 0.5 * static_cast<double>(i), b[i] = -a[i], c[i] = 1.0 / (1.0 + a[i]);
+      id[i] = static_cast<std::uint32_t>(i);
+      if (i % 2 == 0) every_other.push_back(static_cast<std::uint32_t>(i));
+    }
+    for (int variant = 0; variant < 4; ++variant) {
+      VtuPoints pts;
+      pts.x_m = a;
+      pts.y_m = b;
+      pts.z_m = c;
+      pts.scalars = {{"rho_kg_m3", a, FloatPrecision::float32},
+                     {"p_Pa", b, FloatPrecision::float64}};
+      pts.vectors = {{"v_m_s", a, b, c, FloatPrecision::float32},
+                     {"n & m", c, b, a, FloatPrecision::float64}};
+      pts.integers = {{"kind", std::span<const std::uint8_t>(k)},
+                      {"group", std::span<const std::uint16_t>(g)},
+                      {"id", std::span<const std::uint32_t>(id)}};
+      if (variant & 1) pts.time_s = 12.5;
+      if (variant & 2) {
+        pts.selection = every_other;
+        pts.position_precision = FloatPrecision::float32;
+      }
+      std::ostringstream out;
+      write_vtu(out, pts);
+      EXPECT_EQ(out.str().size(), vtu_file_bytes(layout_of(pts))) << n << " " << variant;
+    }
+  }
+}
+
 TEST(ReportVtu, FileIsWrittenAtomically) {
   ScratchDir dir;
   const Snapshot s;
@@ -488,6 +551,33 @@ TEST(ReportPvd, ListsSnapshotsInOrderAfterEachOne) {
   EXPECT_EQ(values_of<double>(array_named(snap, "TimeValue"), "Float64", 1),
             std::vector<double>{1.0 / 3.0});
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"run.pvd", "snapshots"}));
+}
+
+struct PvdPart {
+  std::string timestep, part, file;
+};
+
+TEST(ReportPvd, ListsTheStaticPartsAtEveryTimestep) {
+  ScratchDir dir;
+  const Snapshot s;
+  PvdIndex index(dir / "run.pvd", {"snapshots/boundary.vtu"});
+  index.add_snapshot(0.0, "snapshots/a.vtu", s.points());
+  index.add_snapshot(0.5, "snapshots/b.vtu", s.points());
+  std::vector<PvdPart> parts;
+  const Element root = XmlReader(read_file(dir / "run.pvd")).document();
+  for (const Element* set : root.only("Collection").find_all("DataSet")) {
+    parts.push_back({set->attribute("timestep"), set->attribute("part"), set->attribute("file")});
+  }
+  ASSERT_EQ(parts.size(), 4U);
+  const char* files[] = {"snapshots/a.vtu", "snapshots/boundary.vtu", "snapshots/b.vtu",
+                         "snapshots/boundary.vtu"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(parts[k].timestep, k < 2 ? "0" : "0.5");
+    EXPECT_EQ(parts[k].part, k % 2 == 0 ? "0" : "1");
+    EXPECT_EQ(parts[k].file, files[k]);
+  }
+  EXPECT_EQ(index.entries().size(), 2U);  // the snapshots; the parts are not entries
+  EXPECT_THROW(PvdIndex(dir / "other.pvd", {dir / "boundary.vtu"}), std::invalid_argument);
 }
 
 TEST(ReportPvd, RejectsTimesOutOfOrderAndAbsolutePaths) {

@@ -45,10 +45,12 @@ struct VtuIntegerField {
   VtuIntegerValues values;
 };
 
-// One snapshot. Every span must hold one value per point; field names must be non-empty and
-// distinct.
+// One snapshot. Every span must hold one value per element of the input arrays; field names
+// must be non-empty and distinct. The points written are every element, or, when `selection`
+// is not empty, the elements it lists, in its order (each index below the arrays' size).
 struct VtuPoints {
   std::span<const double> x_m, y_m, z_m;  // positions, m
+  std::span<const std::uint32_t> selection;
   FloatPrecision position_precision = FloatPrecision::float64;
   std::vector<VtuScalarField> scalars;
   std::vector<VtuVectorField> vectors;
@@ -57,7 +59,8 @@ struct VtuPoints {
   // ParaView uses when a .vtu is opened without its .pvd.
   std::optional<double> time_s;
 
-  std::size_t size() const { return x_m.size(); }
+  // Points written.
+  std::size_t size() const { return selection.empty() ? x_m.size() : selection.size(); }
 };
 
 // Writes the .vtu document to `out`. Throws std::invalid_argument for inconsistent input.
@@ -66,6 +69,24 @@ void write_vtu(std::ostream& out, const VtuPoints& points);
 // Writes the .vtu file atomically.
 void write_vtu_file(const std::filesystem::path& path, const VtuPoints& points);
 
+// What a .vtu holds without its values: enough to know its size before it is written.
+enum class VtuValueType : std::uint8_t { float32, float64, uint8, uint16, uint32, int32 };
+struct VtuFieldLayout {
+  std::string name;
+  VtuValueType type = VtuValueType::float32;
+  std::size_t components = 1;
+};
+struct VtuLayout {
+  std::size_t points = 0;
+  FloatPrecision position_precision = FloatPrecision::float64;
+  std::vector<VtuFieldLayout> fields;  // the PointData arrays, in the order they are written
+  bool time = false;                   // a FieldData TimeValue
+};
+// The layout of `points` as write_vtu() writes them (scalars, vectors, then integers).
+VtuLayout layout_of(const VtuPoints& points);
+// The exact size in bytes of the document write_vtu() writes for points of this layout.
+std::uintmax_t vtu_file_bytes(const VtuLayout& layout);
+
 struct PvdEntry {
   double time_s;
   std::filesystem::path file;  // relative to the directory of the .pvd
@@ -73,13 +94,18 @@ struct PvdEntry {
 
 // The ParaView collection of a run's snapshots. The .pvd is rewritten atomically on every
 // add(), so an interrupted run leaves an index of exactly the snapshots that were completed.
+// Every timestep lists its snapshot as part 0 and then each of `static_parts` (files that do not
+// change over the run, such as the fixed boundary) as parts 1, 2, ..., so that ParaView shows
+// them at every time.
 class PvdIndex {
  public:
   // Creates (or replaces) the index at `pvd_path` with no entries.
-  explicit PvdIndex(std::filesystem::path pvd_path);
+  explicit PvdIndex(std::filesystem::path pvd_path,
+                    std::vector<std::filesystem::path> static_parts = {});
   // Rewrites the index at `pvd_path` with `entries` (snapshots already on disk, e.g. those a
   // checkpoint recorded); the same checks as add().
-  PvdIndex(std::filesystem::path pvd_path, std::vector<PvdEntry> entries);
+  PvdIndex(std::filesystem::path pvd_path, std::vector<PvdEntry> entries,
+           std::vector<std::filesystem::path> static_parts = {});
 
   // Records a snapshot already on disk at `file` (relative to the .pvd's directory). Times
   // must be finite and strictly increasing; throws std::invalid_argument otherwise.
@@ -90,6 +116,7 @@ class PvdIndex {
 
   const std::filesystem::path& path() const { return path_; }
   const std::vector<PvdEntry>& entries() const { return entries_; }
+  const std::vector<std::filesystem::path>& static_parts() const { return static_parts_; }
 
  private:
   void check_entry(double time_s, const std::filesystem::path& file) const;
@@ -97,6 +124,7 @@ class PvdIndex {
 
   std::filesystem::path path_;
   std::vector<PvdEntry> entries_;
+  std::vector<std::filesystem::path> static_parts_;
 };
 
 }  // namespace pierflow::report

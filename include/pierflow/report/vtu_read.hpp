@@ -29,11 +29,14 @@ struct VtuSnapshot {
 VtuSnapshot read_vtu_file(const std::filesystem::path& path,
                           const std::vector<std::string>& fields);
 
-// The (time, file) entries of a ParaView collection (.pvd) written by PvdIndex, in file order;
-// `file` is resolved against the directory of the .pvd.
+// The (time, file, part) entries of a ParaView collection (.pvd) written by PvdIndex, in file
+// order; `file` is resolved against the directory of the .pvd. A run's index lists at every time
+// its snapshot as part 0 and the fixed boundary as part 1 (docs/output-format.md): a reader of
+// the snapshots takes the entries of part 0.
 struct PvdFileEntry {
   double time_s;
   std::filesystem::path file;
+  int part = 0;  // the DataSet's `part`; 0 when it has none
 };
 std::vector<PvdFileEntry> read_pvd_file(const std::filesystem::path& path);
 
