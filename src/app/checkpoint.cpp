@@ -20,11 +20,13 @@ using nlohmann::json;
 namespace {
 
 // The format's number goes up whenever a checkpoint of the format before cannot be continued bit
-// for bit. Format 3 keeps the excluded fluid's effective viscosity, which its snapshots show
-// (format 2 restored it as the material's); format 2 stores the particles sorted by cells
+// for bit. Format 4 belongs to runs whose snapshots hold the fluid and the piers, the walls and
+// floors being written once to snapshots/boundary.vtu (format 3 runs wrote every particle in
+// every snapshot); format 3 keeps the excluded fluid's effective viscosity, which its snapshots
+// show (format 2 restored it as the material's); format 2 stores the particles sorted by cells
 // numbered along the axis of fewest cells first (sph::CellGrid), format 1 sorted by cells
 // numbered x first.
-constexpr std::string_view kMagic = "pierflow run checkpoint 3\n";
+constexpr std::string_view kMagic = "pierflow run checkpoint 4\n";
 struct OlderFormat {
   std::string_view line, why;
 };
@@ -36,6 +38,10 @@ constexpr OlderFormat kOlderFormats[] = {
      "it was written by an older pierflow (checkpoint format 2), which did not keep the "
      "viscosity of the fluid that left the domain, so its snapshots would not continue as they "
      "were; start the run again"},
+    {"pierflow run checkpoint 3\n",
+     "it was written by an older pierflow (checkpoint format 3), whose snapshots hold every "
+     "particle where this build writes the walls and floors once (snapshots/boundary.vtu), so "
+     "its run directory would not continue as it was; start the run again"},
 };
 
 // FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): detects a damaged file.

@@ -3,7 +3,7 @@
 // to continue bit for bit, in one file `checkpoint.bin` of its run directory, written atomically
 // (a kill while it is written leaves the previous checkpoint whole).
 //
-// Layout: the line `pierflow run checkpoint 3`, then a little-endian u64 byte count and a JSON
+// Layout: the line `pierflow run checkpoint 4`, then a little-endian u64 byte count and a JSON
 // header (the request the run was started with, wall time so far, steps and time, the state of
 // the pier sampler and of the snapshot writer), then a u64 byte count and the solver's
 // Solver::save_state stream, then the FNV-1a 64-bit hash of all bytes before it.

@@ -631,6 +631,9 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
         {"site", "site.yaml"},
         {"parameters", "parameters.json"},
         {"snapshots_pvd", "snapshots.pvd"},
+        {"snapshots_boundary", snapshots && snapshots->boundary_particles() > 0
+                                   ? json(probe::SnapshotWriter::boundary_file().generic_string())
+                                   : json(nullptr)},
         {"deposit_dir", "deposit"},
         {"snapshots", snapshots ? snapshots->count() : 0},
         {"series", nullptr},
@@ -721,11 +724,15 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                         series_comments(run));
       }
     }
+    // Every snapshot holds the fluid and the piers; the walls and floors are written once.
+    std::vector<std::uint16_t> pier_groups;
+    for (const scene::PierRegion& p : scene.piers) pier_groups.push_back(p.group);
     if (resume) {
-      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene),
-                        resume->snapshots);
+      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene), solver,
+                        pier_groups, resume->snapshots);
     } else {
-      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene));
+      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene), solver,
+                        pier_groups);
       snapshots->write(solver);
     }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -13,27 +14,74 @@
 
 namespace pierflow::probe {
 
-SnapshotWriter::SnapshotWriter(std::filesystem::path run_dir, double interval_s,
-                               PlanRegion deposit_region)
-    : run_dir_(std::move(run_dir)),
-      interval_s_(interval_s),
-      region_(std::move(deposit_region)),
-      pvd_(run_dir_ / "snapshots.pvd") {
+namespace {
+
+void check_interval(double interval_s) {
   if (!(interval_s > 0.0) || !std::isfinite(interval_s)) {
     throw std::invalid_argument("the output interval must be positive and finite");
   }
 }
 
+// Store indices of the particles of every snapshot (`in_snapshots`: the fluid, excluded fluid
+// included, and the boundary particles of `groups`) or of the boundary file (the other boundary
+// particles), in store order. The selections hold for the whole run: the fluid is re-sorted
+// every step but always fills the indices below wall_begin, and boundary particles never move.
+std::vector<std::uint32_t> selection(const sph::ParticleStore& P,
+                                     const std::vector<std::uint16_t>& groups, bool in_snapshots) {
+  std::vector<std::uint32_t> chosen;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool snapshot = P.kind[i] != sph::Kind::boundary ||
+                          std::find(groups.begin(), groups.end(), P.group[i]) != groups.end();
+    if (snapshot == in_snapshots) chosen.push_back(static_cast<std::uint32_t>(i));
+  }
+  return chosen;
+}
+
+}  // namespace
+
 SnapshotWriter::SnapshotWriter(std::filesystem::path run_dir, double interval_s,
-                               PlanRegion deposit_region, State state)
+                               PlanRegion deposit_region, const sph::Solver& solver,
+                               std::vector<std::uint16_t> snapshot_groups)
+    : SnapshotWriter(std::move(run_dir), interval_s, std::move(deposit_region), solver,
+                     std::move(snapshot_groups), State{}) {}
+
+SnapshotWriter::SnapshotWriter(std::filesystem::path run_dir, double interval_s,
+                               PlanRegion deposit_region, const sph::Solver& solver,
+                               std::vector<std::uint16_t> snapshot_groups, State state)
     : run_dir_(std::move(run_dir)),
-      interval_s_(interval_s),
+      interval_s_((check_interval(interval_s), interval_s)),
       next_index_(state.next_index),
       region_(std::move(deposit_region)),
-      pvd_(run_dir_ / "snapshots.pvd", std::move(state.written)) {
-  if (!(interval_s > 0.0) || !std::isfinite(interval_s)) {
-    throw std::invalid_argument("the output interval must be positive and finite");
+      snapshot_selection_(selection(solver.particles(), snapshot_groups, true)),
+      boundary_selection_(selection(solver.particles(), snapshot_groups, false)),
+      // a new run starts from an empty state; a resumed one has written its first output
+      pvd_(start_index(solver.particles(), std::move(state.written),
+                       state.next_index > 0 || !state.written.empty())) {}
+
+report::PvdIndex SnapshotWriter::start_index(const sph::ParticleStore& P,
+                                             std::vector<report::PvdEntry> written,
+                                             bool resumed) const {
+  std::vector<std::filesystem::path> parts;
+  if (!boundary_selection_.empty()) {
+    const std::filesystem::path file = run_dir_ / boundary_file();
+    if (!resumed || !std::filesystem::exists(file)) {
+      std::filesystem::create_directories(file.parent_path());
+      report::VtuPoints points;
+      points.x_m = P.x;
+      points.y_m = P.y;
+      points.z_m = P.z;
+      points.selection = boundary_selection_;
+      points.vectors.push_back({"wall_normal", P.nx, P.ny, P.nz});
+      static_assert(sizeof(sph::Kind) == sizeof(std::uint8_t));
+      points.integers.push_back(
+          {"kind", std::span(reinterpret_cast<const std::uint8_t*>(P.kind.data()), P.kind.size())});
+      points.integers.push_back({"group", std::span<const std::uint16_t>(P.group)});
+      points.integers.push_back({"id", std::span<const std::uint32_t>(P.id)});
+      report::write_vtu_file(file, points);
+    }
+    parts.push_back(boundary_file());
   }
+  return report::PvdIndex(run_dir_ / "snapshots.pvd", std::move(written), std::move(parts));
 }
 
 double SnapshotWriter::last_time_s() const {
@@ -50,6 +98,34 @@ std::filesystem::path SnapshotWriter::deposit_file(std::size_t k) {
 std::filesystem::path SnapshotWriter::occupancy_file(std::size_t k) {
   return std::filesystem::path("deposit") / fmt::format("occupancy_{:05d}.csv", k);
 }
+std::filesystem::path SnapshotWriter::boundary_file() {
+  return std::filesystem::path("snapshots") / "boundary.vtu";
+}
+
+report::VtuLayout SnapshotWriter::snapshot_layout(std::size_t particles) {
+  using report::VtuValueType;
+  return {particles,
+          report::FloatPrecision::float64,
+          {{"density_kg_m3", VtuValueType::float32, 1},
+           {"pressure_Pa", VtuValueType::float32, 1},
+           {"effective_viscosity_Pa_s", VtuValueType::float32, 1},
+           {"velocity_m_s", VtuValueType::float32, 3},
+           {"kind", VtuValueType::uint8, 1},
+           {"group", VtuValueType::uint16, 1},
+           {"id", VtuValueType::uint32, 1}},
+          true};
+}
+
+report::VtuLayout SnapshotWriter::boundary_layout(std::size_t particles) {
+  using report::VtuValueType;
+  return {particles,
+          report::FloatPrecision::float64,
+          {{"wall_normal", VtuValueType::float32, 3},
+           {"kind", VtuValueType::uint8, 1},
+           {"group", VtuValueType::uint16, 1},
+           {"id", VtuValueType::uint32, 1}},
+          false};
+}
 
 void SnapshotWriter::write(const sph::Solver& solver) {
   const sph::ParticleStore& P = solver.particles();
@@ -61,7 +137,7 @@ void SnapshotWriter::write(const sph::Solver& solver) {
   // the density it shows (eq. 5).
   const sph::TaitEos eos(settings.rho0_kg_m3, settings.c0_m_s);
   pressure_Pa_.resize(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) pressure_Pa_[i] = eos.pressure(P.rho[i]);
+  for (const std::uint32_t i : snapshot_selection_) pressure_Pa_[i] = eos.pressure(P.rho[i]);
 
   // Deposit maps first: the index then never lists a snapshot whose maps are missing.
   std::filesystem::create_directories(run_dir_ / "deposit");
@@ -73,6 +149,7 @@ void SnapshotWriter::write(const sph::Solver& solver) {
   points.x_m = P.x;
   points.y_m = P.y;
   points.z_m = P.z;
+  points.selection = snapshot_selection_;
   points.vectors.push_back({"velocity_m_s", P.vx, P.vy, P.vz});
   points.scalars.push_back({"density_kg_m3", P.rho});
   points.scalars.push_back({"pressure_Pa", pressure_Pa_});

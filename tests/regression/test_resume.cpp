@@ -236,14 +236,14 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   // A damaged checkpoint: nothing of the run directory changes.
   ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 4);
   report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
-                            "pierflow run checkpoint 3\ngarbage that is not a checkpoint");
+                            "pierflow run checkpoint 4\ngarbage that is not a checkpoint");
   const std::string summary = report::read_file(scratch / "damaged" / "summary.json");
   EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
   EXPECT_NE(report::read_file(scratch / "stderr.txt").find("not a usable checkpoint"),
             std::string::npos);
   EXPECT_EQ(report::read_file(scratch / "damaged" / "summary.json"), summary);
   // A checkpoint of an older format: refused as such, nothing changed.
-  for (const char* format : {"1", "2"}) {
+  for (const char* format : {"1", "2", "3"}) {
     report::write_file_atomic(
         scratch / "damaged" / app::kCheckpointFile,
         std::string("pierflow run checkpoint ") + format + "\nstate this build does not continue");

@@ -5,12 +5,15 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "pierflow/probe/deposit.hpp"
 #include "pierflow/probe/pier_sampler.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
+#include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/csv.hpp"
 #include "pierflow/report/grid.hpp"
+#include "pierflow/report/vtu_read.hpp"
 #include "report_scratch_dir.hpp"
 
 using namespace pierflow;
@@ -245,7 +248,8 @@ TEST(SnapshotWriter, WritesSnapshotAndMapsPerInterval) {
   const SmallCase c = small_case();
   sph::Solver solver(c.settings, c.particles);
   probe::SnapshotWriter writer(dir.path(), 2e-3,
-                               probe::PlanRegion::covering({0.0, 0.0}, {0.2, 0.1}, 0.04, -0.02));
+                               probe::PlanRegion::covering({0.0, 0.0}, {0.2, 0.1}, 0.04, -0.02),
+                               solver, {2});
   EXPECT_TRUE(std::filesystem::exists(dir / "snapshots.pvd"));
   EXPECT_TRUE(std::isnan(writer.last_time_s()));
   ASSERT_TRUE(writer.due(solver.time()));
@@ -269,4 +273,73 @@ TEST(SnapshotWriter, WritesSnapshotAndMapsPerInterval) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / probe::SnapshotWriter::occupancy_file(k)));
   }
   EXPECT_EQ(probe::SnapshotWriter::snapshot_file(3), "snapshots/snapshot_00003.vtu");
+}
+
+// The floor (group 1) is written once to boundary.vtu; every snapshot holds the fluid and the
+// pier block (group 2); the index lists the boundary beside each snapshot as part 1; the sizes
+// are those the layouts give; a resumed writer writes the boundary again only when it is gone.
+TEST(SnapshotWriter, WritesTheFixedBoundaryOnceAndTheFluidAndPiersPerSnapshot) {
+  ScratchDir dir;
+  const SmallCase c = small_case();
+  sph::Solver solver(c.settings, c.particles);
+  const std::size_t floor = 2 * 10 * 14, pier = 5 * 5 * 2, fluid = 125;
+  const probe::PlanRegion region = probe::PlanRegion::covering({0.0, 0.0}, {0.2, 0.1}, 0.04, -0.02);
+  std::optional<probe::SnapshotWriter> writer;
+  writer.emplace(dir.path(), 2e-3, region, solver, std::vector<std::uint16_t>{2});
+  EXPECT_EQ(writer->snapshot_particles(), fluid + pier);
+  EXPECT_EQ(writer->boundary_particles(), floor);
+  const std::filesystem::path boundary = dir.path() / probe::SnapshotWriter::boundary_file();
+  ASSERT_TRUE(std::filesystem::exists(boundary));
+  EXPECT_EQ(probe::SnapshotWriter::boundary_file(), "snapshots/boundary.vtu");
+  writer->write(solver);
+  while (!writer->due(solver.time())) solver.step();
+  writer->write(solver);
+
+  const report::VtuSnapshot walls = report::read_vtu_file(boundary, {"kind", "group", "id"});
+  ASSERT_EQ(walls.points, floor);
+  EXPECT_FALSE(walls.time_s);  // the same at every time
+  for (std::size_t i = 0; i < walls.points; ++i) {
+    EXPECT_EQ(walls.point_data.at("kind").values[i], 1.0);
+    EXPECT_EQ(walls.point_data.at("group").values[i], 1.0);
+    EXPECT_LT(walls.z_m[i], 0.0);
+  }
+  EXPECT_EQ(std::filesystem::file_size(boundary),
+            report::vtu_file_bytes(probe::SnapshotWriter::boundary_layout(floor)));
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::filesystem::path file = dir.path() / probe::SnapshotWriter::snapshot_file(k);
+    const report::VtuSnapshot snap = report::read_vtu_file(file, {"kind", "group", "pressure_Pa"});
+    ASSERT_EQ(snap.points, fluid + pier);
+    std::size_t fluid_seen = 0, pier_seen = 0;
+    for (std::size_t i = 0; i < snap.points; ++i) {
+      const double kind = snap.point_data.at("kind").values[i];
+      fluid_seen += kind == 0.0;
+      pier_seen += kind == 1.0 && snap.point_data.at("group").values[i] == 2.0;
+    }
+    EXPECT_EQ(fluid_seen, fluid);
+    EXPECT_EQ(pier_seen, pier);
+    EXPECT_EQ(std::filesystem::file_size(file),
+              report::vtu_file_bytes(probe::SnapshotWriter::snapshot_layout(fluid + pier)));
+  }
+  const std::vector<report::PvdFileEntry> index = report::read_pvd_file(dir / "snapshots.pvd");
+  ASSERT_EQ(index.size(), 4u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(index[2 * k].part, 0);
+    EXPECT_EQ(index[2 * k].file, dir.path() / probe::SnapshotWriter::snapshot_file(k));
+    EXPECT_EQ(index[2 * k + 1].part, 1);
+    EXPECT_EQ(index[2 * k + 1].time_s, index[2 * k].time_s);
+    EXPECT_EQ(index[2 * k + 1].file, boundary);
+  }
+
+  // Resumed: a missing boundary file is written again, byte for byte; one that is there is kept.
+  const std::string written = report::read_file(boundary);
+  const probe::SnapshotWriter::State state = writer->state();
+  writer.reset();
+  std::filesystem::remove(boundary);
+  writer.emplace(dir.path(), 2e-3, region, solver, std::vector<std::uint16_t>{2}, state);
+  EXPECT_EQ(report::read_file(boundary), written);
+  report::write_file_atomic(boundary, "kept");
+  writer.emplace(dir.path(), 2e-3, region, solver, std::vector<std::uint16_t>{2}, state);
+  EXPECT_EQ(report::read_file(boundary), "kept");
+  EXPECT_EQ(writer->count(), 2u);
+  EXPECT_EQ(report::read_pvd_file(dir / "snapshots.pvd").size(), 4u);
 }
