@@ -283,6 +283,15 @@ std::optional<Calibration> find_calibration(const std::vector<Calibration>& all,
   return std::nullopt;
 }
 
+std::optional<Calibration> stored_calibration(const sph::SolverSettings& settings, int threads) {
+  try {
+    return find_calibration(load_calibrations(calibration_store_path()), this_machine(threads),
+                            scheme_key(settings));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 void save_calibration(const fs::path& store, const Calibration& calibration) {
   std::vector<Calibration> all = load_calibrations(store);
   std::erase_if(all, [&](const Calibration& c) {

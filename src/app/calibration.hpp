@@ -91,6 +91,9 @@ std::vector<Calibration> load_calibrations(const std::filesystem::path& store);
 // The stored calibration for this machine and scheme, if any.
 std::optional<Calibration> find_calibration(const std::vector<Calibration>& all,
                                             const MachineKey& machine, const std::string& scheme);
+// The stored calibration of this machine at `threads` threads for the scheme of `settings`, if
+// any; a store that cannot be read only means there is none.
+std::optional<Calibration> stored_calibration(const sph::SolverSettings& settings, int threads);
 // Adds `calibration` to the store (atomically), replacing one for the same machine and scheme.
 void save_calibration(const std::filesystem::path& store, const Calibration& calibration);
 

@@ -24,6 +24,7 @@ struct BatchOptions {
   double dx_m = 0.0, duration_s = 0.0, alpha = 0.0;
   int threads = 0;
   bool force = false;
+  bool confirmed = false;
   CLI::Option *shard_option = nullptr, *preset_option = nullptr, *dx_option = nullptr,
               *duration_option = nullptr, *closure_option = nullptr, *alpha_option = nullptr;
 };
@@ -53,6 +54,8 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
                         ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
   cmd->add_flag("--force", o->force, "replace the completed runs of the sites in DIR");
+  cmd->add_flag("--yes", o->confirmed,
+                "run every site even when its run is estimated at more than 6 h or 10 GB");
   cmd->callback([o, &exit_code] {
     exit_code = run_command_body<InputError>([&] {
       BatchRequest request;
@@ -70,6 +73,7 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       if (*o->alpha_option) request.overrides.artificial_viscosity_alpha = o->alpha;
       request.overrides.threads = o->threads;
       request.overrides.force = o->force;
+      request.overrides.confirmed = o->confirmed;
       struct sigaction action {};
       action.sa_handler = on_batch_stop;
       sigemptyset(&action.sa_mask);

@@ -14,6 +14,8 @@
 #include <fmt/ostream.h>
 
 #include "calibration.hpp"
+#include "guards.hpp"
+#include "pierflow/site/resolution.hpp"
 #include "plan.hpp"
 #include "progress.hpp"
 #include "run.hpp"
@@ -37,13 +39,16 @@ struct PlanOptions {
   long calibration_steps = CalibrationOptions{}.timed_steps;
 };
 
-double released_volume_m3(const site::Site& site) {
-  if (const auto* flume = std::get_if<site::FlumeScene>(&site.scene)) {
-    return flume->release_volume_m3;
+// The message of an error on one line: its lines joined by "; ".
+std::string one_line(std::string text) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1) {
+    std::string_view line(text.data() + at, nl - at);
+    while (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+    out += std::string(line) + (line.ends_with(':') ? " " : "; ");
   }
-  const auto& tank = std::get<site::TankScene>(site.scene);
-  return tank.column_length_m * tank.column_width_m * tank.column_height_m +
-         tank.still_depth_m * (tank.tank_length_m - tank.column_length_m) * tank.tank_width_m;
+  return out + text.substr(at);
 }
 
 std::string mib(std::size_t bytes) {
@@ -130,6 +135,18 @@ RunPlan scaled_plan(const RunPlan& from, double dx_m, const std::string& label,
   p.dt_estimate_s = from.dt_estimate_s / r;
   p.steps = std::ceil(kMeanStepFactor * p.duration_s / p.dt_estimate_s);
   if (model) p.wall_time_s = p.steps * model->step_s(p.fluid, p.boundary);
+  // What is written: the fluid of each snapshot as dx^-3, the piers' particles, the walls and
+  // floors and the plan grids' cells as dx^-2; the series as the finest built row's (its rows do
+  // not change, its face-pressure bands grow as dx^-1 but are a few columns).
+  DiskEstimate& d = p.disk;
+  const auto times = [](std::size_t n, double f) {
+    return static_cast<std::size_t>(std::llround(static_cast<double>(n) * f));
+  };
+  const std::size_t pier_particles = from.disk.snapshot_particles - from.fluid;
+  d.snapshot_particles = p.fluid + times(pier_particles, r * r);
+  d.boundary_particles = times(from.disk.boundary_particles, r * r);
+  d.deposit_cells = times(from.disk.deposit_cells, r * r);
+  d.particles = p.fluid + p.boundary;
   return p;
 }
 
@@ -163,10 +180,12 @@ int run_plan(const PlanOptions& options) {
   });
 
   ModelSource models(options, threads);
-  const double volume = released_volume_m3(own.site);
+  const double volume = site::released_volume_m3(own.site);
   std::vector<RunPlan> plans;
   std::vector<bool> scaled;
-  std::vector<std::string> refused;  // per row: why the resolution guard refuses it, or empty
+  // per row: why `pierflow run` refuses it (guards.hpp and the scene and solver's own checks),
+  // and why it would need --yes; empty when not
+  std::vector<std::string> refused, confirm;
   std::optional<RunPlan> finest_built;
   std::optional<ThroughputModel> model;
   for (const RunRequest& r : requests) {
@@ -174,54 +193,73 @@ int run_plan(const PlanOptions& options) {
                                : own.site.simulation.dx_m;
     const std::string label =
         r.preset ? std::string(site::to_string(*r.preset)) : own.resolution_label;
-    if (volume / (dx * dx * dx) > kMaxPlannedFluid && finest_built) {
-      plans.push_back(scaled_plan(*finest_built, dx, label, model));
-      scaled.push_back(true);
-      refused.emplace_back();
-      continue;
-    }
-    std::optional<PreparedRun> prepared_or;
-    try {
-      prepared_or.emplace(prepare_run(r));
-    } catch (const InputError& e) {
-      if (!r.preset) throw;  // the site's own spacing was checked with the site
+    auto refuse = [&](std::string why) {
       RunPlan p;
       p.label = label;
       p.dx_m = dx;
       plans.push_back(p);
       scaled.push_back(false);
-      const std::string why = e.what();
-      refused.push_back(why.substr(why.find_last_of('\n') + 1));
+      refused.push_back(std::move(why));
+      confirm.emplace_back();
+    };
+    // The run's own guard first, for rows built and scaled alike.
+    if (const std::optional<Refusal> refusal = spacing_refusal(r, requested_site(r))) {
+      refuse(refusal->summary());
       continue;
     }
-    const PreparedRun& prepared = *prepared_or;
-    const sph::Solver solver(prepared.scene.settings, prepared.scene.particles);
-    model = models.model_for(prepared, scheme_key(solver.settings()));
-    RunPlan p = plan_run(prepared.scene, solver, prepared.site.simulation.duration_s, model);
-    p.label = label;
-    finest_built = p;
-    plans.push_back(p);
-    scaled.push_back(false);
+    std::optional<RunPlan> p;
+    if (volume / (dx * dx * dx) > kMaxPlannedFluid && finest_built) {
+      p = scaled_plan(*finest_built, dx, label, model);
+      scaled.push_back(true);
+    } else {
+      std::optional<PreparedRun> prepared;
+      try {
+        prepared.emplace(prepare_run(r));
+      } catch (const InputError& e) {
+        if (!r.preset) throw;  // the site's own spacing was checked with the site
+        refuse(one_line(e.what()));
+        continue;
+      }
+      std::optional<sph::Solver> solver;
+      try {
+        solver.emplace(prepared->scene.settings, prepared->scene.particles);
+      } catch (const std::invalid_argument& e) {
+        refuse(fmt::format("the solver rejects the scene: {}", e.what()));
+        continue;
+      }
+      model = models.model_for(*prepared, scheme_key(solver->settings()));
+      p = plan_run(prepared->scene, *solver, prepared->site.simulation.duration_s,
+                   prepared->site.simulation.output_interval_s, model);
+      p->label = label;
+      finest_built = p;
+      scaled.push_back(false);
+    }
+    confirm.push_back(confirmation_reason(*p, threads).value_or(""));
+    plans.push_back(std::move(*p));
     refused.emplace_back();
   }
 
-  fmt::print("\n{:<10} {:>8} {:>11} {:>11} {:>10} {:>10} {:>10} {:>12}\n", "resolution", "dx_m",
-             "fluid", "boundary", "memory", "dt_s", "steps", "wall time");
+  fmt::print("\n{:<10} {:>8} {:>11} {:>11} {:>10} {:>10} {:>10} {:>12} {:>9}\n", "resolution",
+             "dx_m", "fluid", "boundary", "memory", "dt_s", "steps", "wall time", "disk");
   for (std::size_t k = 0; k < plans.size(); ++k) {
     const RunPlan& p = plans[k];
     if (!refused[k].empty()) {
       fmt::print("{:<10} {:>8g}  refused: {}\n", p.label, p.dx_m, refused[k]);
       continue;
     }
-    fmt::print("{:<10} {:>8g} {:>11} {:>11} {:>10} {:>10.3g} {:>10.0f} {:>12}{}\n", p.label, p.dx_m,
-               p.fluid, p.boundary, mib(p.memory_bytes), p.dt_estimate_s, p.steps,
+    std::string notes = scaled[k] ? "  (scaled, not built)" : "";
+    if (!confirm[k].empty()) notes += fmt::format("  needs --yes: {}", confirm[k]);
+    fmt::print("{:<10} {:>8g} {:>11} {:>11} {:>10} {:>10.3g} {:>10.0f} {:>12} {:>9}{}\n", p.label,
+               p.dx_m, p.fluid, p.boundary, mib(p.memory_bytes), p.dt_estimate_s, p.steps,
                p.wall_time_s ? format_duration(*p.wall_time_s) : std::string("-"),
-               scaled[k] ? "  (scaled, not built)" : "");
+               disk_size(p.disk.total_bytes()), notes);
   }
   fmt::print(
       "\nsteps = {:g} x duration / dt at rest; wall time = steps x (a_f fluid + a_b boundary), "
-      "with the threads above on an otherwise idle machine (docs/accuracy.md)\n",
-      kMeanStepFactor);
+      "with the threads above on an otherwise idle machine; disk = what the run directory will "
+      "hold (docs/accuracy.md); a run of more than {:g} h or {} starts only with --yes "
+      "(docs/running.md)\n",
+      kMeanStepFactor, kConfirmWallTime_s / 3600.0, disk_size(kConfirmDisk_bytes));
   return kExitOk;
 }
 

@@ -112,6 +112,8 @@ Subcommand register_study_command(CLI::App& cli) {
       study->add_option("--duration", o->duration_s, "simulated time of every run, s")
           ->check(CLI::PositiveNumber);
   study->add_option("--threads", o->request.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  study->add_flag("--yes", o->request.confirmed,
+                  "run rungs estimated at more than 6 h or 10 GB of output");
   study->add_option("--out", o->out_dir, "study directory, one run directory per rung inside")
       ->required();
   study->add_flag("--force", o->request.force, "replace the completed runs of an earlier study");

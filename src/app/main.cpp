@@ -156,6 +156,8 @@ int main(int argc, char** argv) {
   CLI::Option* checkpoint_option = run->add_option(
       "--checkpoint-every", checkpoint_min,
       "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");
+  run->add_flag("--yes", request.confirmed,
+                "run even when the run is estimated at more than 6 h or 10 GB of output");
   run->add_option("--resume", resume_dir, "continue the stopped run in RUN_DIR from its checkpoint")
       ->excludes(site_option, preset_option, dx_option, duration_option, closure_option,
                  alpha_option, out_option, eta_max_option, viscous_option, tolerance_option,

@@ -5,7 +5,74 @@
 
 #include <fmt/format.h>
 
+#include "pierflow/probe/deposit.hpp"
+#include "pierflow/probe/pier_sampler.hpp"
+#include "pierflow/probe/snapshot_writer.hpp"
+#include "pierflow/report/vtu.hpp"
+
 namespace pierflow::app {
+
+namespace {
+
+std::uintmax_t scaled(std::size_t count, double bytes_each) {
+  return static_cast<std::uintmax_t>(std::ceil(static_cast<double>(count) * bytes_each));
+}
+
+}  // namespace
+
+std::uintmax_t DiskEstimate::snapshot_bytes() const {
+  return report::vtu_file_bytes(probe::SnapshotWriter::snapshot_layout(snapshot_particles));
+}
+std::uintmax_t DiskEstimate::boundary_bytes() const {
+  return boundary_particles == 0
+             ? 0
+             : report::vtu_file_bytes(probe::SnapshotWriter::boundary_layout(boundary_particles));
+}
+std::uintmax_t DiskEstimate::series_bytes() const {
+  return series_rows == 0 ? 0 : scaled(series_rows * series_columns, kSeriesBytesPerValue);
+}
+std::uintmax_t DiskEstimate::deposit_bytes() const {
+  return snapshots * (kDepositHeaderBytes + scaled(deposit_cells, kDepositBytesPerCell));
+}
+std::uintmax_t DiskEstimate::other_bytes() const {
+  return kRunFilesBytes + snapshots * kIndexBytesPerSnapshot;
+}
+std::uintmax_t DiskEstimate::total_bytes() const {
+  return snapshots * snapshot_bytes() + boundary_bytes() + series_bytes() + deposit_bytes() +
+         other_bytes();
+}
+std::uintmax_t DiskEstimate::checkpoint_bytes() const {
+  return static_cast<std::uintmax_t>(particles) * checkpoint_bytes_per_particle;
+}
+
+DiskEstimate estimate_disk(const scene::Scene& scene, double duration_s, double output_interval_s,
+                           std::size_t checkpoint_bytes_per_particle) {
+  DiskEstimate d;
+  // Outputs at k x interval for k = 0 .. while k x interval <= duration, and the final state
+  // when the last due time falls short of the duration: ceil(duration / interval) + 1 in all.
+  const double intervals = duration_s / output_interval_s;
+  d.snapshots = static_cast<std::size_t>(std::ceil(intervals * (1.0 - 1e-12))) + 1;
+  const sph::ParticleSet& P = scene.particles;
+  d.particles = P.size();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    bool in_snapshots = P.kind[i] != sph::Kind::boundary;
+    for (const scene::PierRegion& pier : scene.piers) in_snapshots |= P.group[i] == pier.group;
+    (in_snapshots ? d.snapshot_particles : d.boundary_particles) += 1;
+  }
+  if (!scene.piers.empty()) {
+    // a sample per millisecond from t = 0 to the last step's start, which is before the duration
+    d.series_rows = static_cast<std::size_t>(std::floor(duration_s * probe::kSampleRate_Hz)) + 1;
+    d.series_columns = probe::series_columns(probe::pier_load_layouts(scene)).size();
+  }
+  const double dx = scene.settings.dx_m;
+  const probe::PlanRegion region =
+      probe::PlanRegion::covering({scene.platform_lo_m[0], scene.platform_lo_m[1]},
+                                  {scene.platform_hi_m[0], scene.platform_hi_m[1]},
+                                  probe::kDepositCellOverDx * dx, scene.floor_z_m - dx);
+  d.deposit_cells = region.nx * region.ny;
+  d.checkpoint_bytes_per_particle = checkpoint_bytes_per_particle;
+  return d;
+}
 
 std::size_t solver_bytes_per_particle(const sph::ParticleStore& P) {
   std::size_t bytes = 0;
@@ -30,7 +97,7 @@ std::string scheme_key(const sph::SolverSettings& s) {
 }
 
 RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double duration_s,
-                 const std::optional<ThroughputModel>& model) {
+                 double output_interval_s, const std::optional<ThroughputModel>& model) {
   RunPlan plan;
   plan.dx_m = scene.settings.dx_m;
   plan.fluid = scene.particles.count(sph::Kind::fluid);
@@ -52,6 +119,9 @@ RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double du
   plan.steps = std::ceil(kMeanStepFactor * duration_s / plan.dt_estimate_s);
   if (model) plan.wall_time_s = plan.steps * model->step_s(plan.fluid, plan.boundary);
   plan.scheme = scheme_key(solver.settings());
+  std::size_t persistent = 0;  // what a checkpoint keeps of each particle
+  solver.particles().for_each_persistent([&](const auto& v) { persistent += sizeof(v[0]); });
+  plan.disk = estimate_disk(scene, duration_s, output_interval_s, persistent);
   return plan;
 }
 

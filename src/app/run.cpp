@@ -18,6 +18,7 @@
 #include "calibration.hpp"
 #include "checkpoint.hpp"
 #include "documents.hpp"
+#include "guards.hpp"
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/probe/deposit.hpp"
 #include "pierflow/probe/pier_sampler.hpp"
@@ -120,52 +121,11 @@ void apply_overrides(const RunRequest& request, site::Simulation& simulation) {
   }
 }
 
-// The resolution guard (pierflow/site/resolution.hpp) on a spacing given on the command line; the
-// site loader has checked the file's own. Throws InputError naming every size the spacing does
-// not resolve and the spacings accepted.
+// The resolution guard on a spacing given on the command line (guards.hpp); the site loader has
+// checked the file's own.
 void check_spacing_override(const RunRequest& request, const site::Site& site) {
-  if (!request.preset && !request.dx_m) return;
-  const double dx = site.simulation.dx_m;
-  const std::string option =
-      request.dx_m ? fmt::format("--dx {:g}", dx)
-                   : fmt::format("--preset {} (dx = {:g} m)", site::to_string(*request.preset), dx);
-  std::string problems;
-  for (const site::ResolutionLimit& limit : site::resolution_limits(site)) {
-    const double spacings = limit.size_m / dx;
-    if (spacings >= limit.min_spacings) continue;
-    problems += fmt::format(
-        "\n  {}: {} {:.4g} m spans only {:.2g} particle spacings; at least "
-        "{:.3g} are needed",
-        limit.path, limit.what, limit.size_m, spacings, limit.min_spacings);
-  }
-  if (const auto* t = std::get_if<site::TankScene>(&site.scene);
-      t && t->still_depth_m > 0.0 && t->still_depth_m < dx) {
-    problems += fmt::format("\n  scene.still_depth_m: {:g} m is thinner than one spacing",
-                            t->still_depth_m);
-  }
-  if (!problems.empty()) {
-    throw InputError(
-        fmt::format("{}: the spacing is too coarse for site {}:{}\nthe largest "
-                    "spacing accepted is {:.3g} m",
-                    option, site.name, problems, site::largest_accepted_dx_m(site)));
-  }
-  const double particles = site::released_volume_m3(site) / std::pow(dx, 3);
-  if (particles > site::kMaxFluidParticles) {
-    throw InputError(fmt::format(
-        "{}: gives about {:.2g} fluid particles, more than the {:.0e} "
-        "accepted; the smallest spacing accepted is {:.3g} m",
-        option, particles, site::kMaxFluidParticles, site::smallest_accepted_dx_m(site)));
-  }
-}
-
-// The stored throughput calibration for this run's scheme, if any; a store that cannot be read
-// only means there is no estimate.
-std::optional<Calibration> stored_calibration(const sph::SolverSettings& settings, int threads) {
-  try {
-    return find_calibration(load_calibrations(calibration_store_path()), this_machine(threads),
-                            scheme_key(settings));
-  } catch (const std::exception&) {
-    return std::nullopt;
+  if (const std::optional<Refusal> refusal = spacing_refusal(request, site)) {
+    throw InputError(refusal->message());
   }
 }
 
@@ -173,7 +133,16 @@ std::string source_note(material::ValueSource source) {
   return source == material::ValueSource::site ? "site file" : "mapping";
 }
 
-void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& solver, int threads) {
+// The plan of what is left of the run: all of it, or what a resumed run has still to do.
+RunPlan remaining_plan(const PreparedRun& run, const sph::Solver& solver,
+                       const std::optional<Calibration>& calibration) {
+  return plan_run(run.scene, solver, run.site.simulation.duration_s - solver.time(),
+                  run.site.simulation.output_interval_s,
+                  calibration ? std::optional(calibration->model) : std::nullopt);
+}
+
+void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& solver, int threads,
+                const RunPlan& plan, const std::optional<Calibration>& calibration) {
   const material::ResolvedMaterial& m = run.material;
   const material::DebrisInput& in = run.site.debris;
   const scene::Scene& scene = run.scene;
@@ -218,9 +187,6 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
              "{} at least {:.0f} steps\n",
              dt, duration, solver.time() > 0.0 ? "left take" : "takes", std::ceil(duration / dt));
   const std::size_t per_particle = solver_bytes_per_particle(solver.particles());
-  const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
-  const RunPlan plan = plan_run(scene, solver, duration,
-                                calibration ? std::optional(calibration->model) : std::nullopt);
   fmt::print(out,
              "memory: about {:.1f} MiB in the solver ({} particles x {} bytes, the cell grids "
              "and the neighbour lists)\n",
@@ -236,6 +202,13 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
                "with threads: {} (pierflow plan measures one)\n",
                plan.scheme, threads);
   }
+  const DiskEstimate& d = plan.disk;
+  fmt::print(out,
+             "disk: about {} ({} snapshots x {}, the fixed boundary {}, series {}, deposit maps "
+             "{}; docs/running.md), and a checkpoint of {} while the run is not complete\n",
+             disk_size(d.total_bytes()), d.snapshots, disk_size(d.snapshot_bytes()),
+             disk_size(d.boundary_bytes()), disk_size(d.series_bytes()),
+             disk_size(d.deposit_bytes()), disk_size(d.checkpoint_bytes()));
   fmt::print(out, "threads: {}\n", threads);
   fmt::print(out, "output: {} (snapshots every {:g} s{})\n", run.run_dir.string(),
              run.site.simulation.output_interval_s,
@@ -472,9 +445,13 @@ PreparedRun prepare_run(const RunRequest& request) {
 }
 
 std::string default_run_dir_name(const RunRequest& request) {
+  return run_dir_name(requested_site(request));
+}
+
+site::Site requested_site(const RunRequest& request) {
   site::Site site = site::load_site(request.site_file);
   apply_overrides(request, site.simulation);
-  return run_dir_name(site);
+  return site;
 }
 
 PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides) {
@@ -560,7 +537,14 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                                    (run.run_dir / kCheckpointFile).string()));
     }
   }
-  if (control.out) print_plan(*control.out, run, solver, threads);
+  const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
+  const RunPlan plan = remaining_plan(run, solver, calibration);
+  if (control.out) print_plan(*control.out, run, solver, threads, plan, calibration);
+  // A long or large run starts only when confirmed; a resumed one was when it started.
+  if (const std::optional<std::string> why = confirmation_reason(plan, threads);
+      why && !resume && !run.request.confirmed) {
+    throw InputError(confirmation_error(run, *why));
+  }
   std::optional<RunDirLock> lock;  // held to the end, the final assessment included
   try {
     // An existing directory is locked before anything in it changes; a new one once made.

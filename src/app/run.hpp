@@ -63,6 +63,8 @@ struct RunRequest {
   std::optional<double> checkpoint_interval_min;
   // Replace a completed run in the run directory (--force); without it one is refused.
   bool force = false;
+  // `--yes`: run even when the run is estimated to be long or large (guards.hpp).
+  bool confirmed = false;
 };
 
 inline constexpr double kDefaultCheckpointInterval_min = 10.0;
@@ -100,6 +102,9 @@ PreparedRun prepare_run(const RunRequest& request);
 // The name of the run directory prepare_run() makes for the request without --out:
 // <site.name>-<resolution>. Reads the site file only; throws as prepare_run() does.
 std::string default_run_dir_name(const RunRequest& request);
+// The site of the request with its overrides applied (what prepare_run() builds the scene of,
+// before the guards of guards.hpp). Reads the site file only; throws as prepare_run() does.
+site::Site requested_site(const RunRequest& request);
 
 // The run stopped in `run_dir`, to be continued from its checkpoint (docs/running.md): the site
 // is read from the run directory's copy `site.yaml`, with the overrides the run was started with

@@ -9,6 +9,7 @@
 #include <fmt/ostream.h>
 
 #include "calibration.hpp"
+#include "guards.hpp"
 #include "progress.hpp"
 
 namespace pierflow::app {
@@ -140,6 +141,7 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
             r.implicit_tolerance = tolerance;
             r.duration_s = study.duration_s;
             r.threads = study.threads;
+            r.confirmed = study.confirmed;
             r.out_dir = study.out_dir / rung_label(study, r);
             r.force = study.force;
             rungs.push_back(r);
@@ -212,6 +214,15 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
           "{}: holds a completed run of an earlier study; it is kept. --force replaces the "
           "study's runs, or give another --out",
           r.out_dir->string()));
+    }
+    // A rung that `pierflow run` would start only with --yes stops the study before it starts.
+    if (!r.confirmed) {
+      if (r.threads > 0) omp_set_num_threads(r.threads);
+      if (const std::optional<std::string> why =
+              confirmation_reason(prepared, omp_get_max_threads())) {
+        throw InputError(
+            fmt::format("study run {}: {}", labels.back(), confirmation_error(prepared, *why)));
+      }
     }
   }
   table.figures = source.figures();

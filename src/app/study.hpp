@@ -29,6 +29,7 @@ struct StudyRequest {
   int threads = 0;
   std::filesystem::path out_dir;
   bool force = false;  // replace the completed runs of the rungs (refused without it)
+  bool confirmed = false;  // --yes: run rungs estimated to be long or large (guards.hpp)
 };
 
 // One finished (or failed) rung.

@@ -15,12 +15,15 @@
 #include <string>
 
 #include "../unit/report_scratch_dir.hpp"
+#include "pierflow/assess/assessment.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/csv.hpp"
 #include "pierflow/report/grid.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/report/vtu_read.hpp"
 #include "pierflow/scene/pier.hpp"
+#include "plan.hpp"
 #include "run.hpp"
 
 using namespace pierflow;
@@ -153,6 +156,59 @@ TEST_F(TinyTank, CompletesWithTheRequiredSummary) {
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
   }
+}
+
+// Each snapshot holds the fluid and the pier; the walls and floor are in boundary.vtu, listed
+// beside every snapshot as part 1 of the index, which the assessment's reader does not take for
+// a snapshot. What the run wrote is what the plan estimated: the VTU files to the byte, the
+// whole directory within 15 % (docs/running.md, "Disk").
+TEST_F(TinyTank, WritesTheBoundaryOnceAndWhatThePlanEstimates) {
+  ASSERT_EQ(one().outcome.status, app::RunStatus::complete) << one().outcome.error;
+  const fs::path dir = one().outcome.run_dir;
+  const app::PreparedRun prepared = app::prepare_run(request_for(dir, 1));
+  const nlohmann::json summary = report::read_json_file(dir / "summary.json");
+  const std::size_t outputs = summary["outputs"]["snapshots"].get<std::size_t>();
+  EXPECT_EQ(summary["outputs"]["snapshots_boundary"], "snapshots/boundary.vtu");
+  const std::uint16_t pier_group = prepared.scene.piers.at(0).group;
+  std::size_t pier_particles = 0;
+  for (std::size_t i = 0; i < prepared.scene.particles.size(); ++i) {
+    pier_particles += prepared.scene.particles.group[i] == pier_group;
+  }
+  const std::size_t fluid = prepared.scene.particles.count(sph::Kind::fluid);
+  const std::size_t walls = prepared.scene.particles.size() - fluid - pier_particles;
+  const report::VtuSnapshot last =
+      report::read_vtu_file(dir / probe::SnapshotWriter::snapshot_file(outputs - 1), {"group"});
+  EXPECT_EQ(last.points, fluid + pier_particles);
+  for (const double g : last.point_data.at("group").values) {
+    EXPECT_TRUE(g == 0.0 || g == pier_group) << g;
+  }
+  const fs::path boundary = dir / probe::SnapshotWriter::boundary_file();
+  EXPECT_EQ(report::read_vtu_file(boundary, {}).points, walls);
+  const assess::RunRecord record = assess::load_run(dir);
+  ASSERT_EQ(record.snapshots.size(), outputs);
+  for (std::size_t k = 0; k < outputs; ++k) {
+    EXPECT_EQ(record.snapshots[k].file, dir / probe::SnapshotWriter::snapshot_file(k));
+  }
+
+  const sph::Solver solver(prepared.scene.settings, prepared.scene.particles);
+  const app::DiskEstimate disk =
+      app::plan_run(prepared.scene, solver, kDuration_s, prepared.site.simulation.output_interval_s,
+                    std::nullopt)
+          .disk;
+  EXPECT_EQ(disk.snapshots, outputs);
+  EXPECT_EQ(disk.snapshot_particles, fluid + pier_particles);
+  EXPECT_EQ(disk.boundary_particles, walls);
+  for (std::size_t k = 0; k < outputs; ++k) {
+    EXPECT_EQ(fs::file_size(dir / probe::SnapshotWriter::snapshot_file(k)), disk.snapshot_bytes());
+  }
+  EXPECT_EQ(fs::file_size(boundary), disk.boundary_bytes());
+  std::uintmax_t written = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) written += e.file_size();
+  }
+  const double estimated = static_cast<double>(disk.total_bytes());
+  EXPECT_NEAR(estimated / static_cast<double>(written), 1.0, 0.15)
+      << estimated << " bytes estimated, " << written << " written";
 }
 
 TEST_F(TinyTank, FluidIsConservedAndStaysOutOfPierAndFloor) {

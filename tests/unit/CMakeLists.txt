@@ -25,6 +25,7 @@ pierflow_add_test(NAME test_app_checkpoint LABEL unit SOURCES test_app_checkpoin
 pierflow_add_test(NAME test_richardson LABEL unit SOURCES test_richardson.cpp LIBS pierflow_study)
 pierflow_add_test(NAME test_study_table LABEL unit SOURCES test_study_table.cpp LIBS pierflow_study)
 pierflow_add_test(NAME test_plan LABEL unit SOURCES test_plan.cpp LIBS pierflow_run)
+pierflow_add_test(NAME test_app_guards LABEL unit SOURCES test_app_guards.cpp LIBS pierflow_study)
 pierflow_add_test(NAME test_assess_loads LABEL unit SOURCES test_assess_loads.cpp LIBS pierflow_assess)
 pierflow_add_test(NAME test_assess_pier_loads LABEL unit SOURCES test_assess_pier_loads.cpp LIBS pierflow_assess)
 pierflow_add_test(NAME test_assess_vacuum LABEL unit SOURCES test_assess_vacuum.cpp LIBS pierflow_assess)

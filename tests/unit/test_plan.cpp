@@ -8,7 +8,9 @@
 #include <numbers>
 
 #include "calibration.hpp"
+#include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
+#include "pierflow/report/vtu.hpp"
 #include "pierflow/site/site.hpp"
 #include "plan.hpp"
 #include "report_scratch_dir.hpp"
@@ -200,7 +202,7 @@ TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
   const scene::Scene scene = scene::build_scene(site, tank_material());
   const sph::Solver solver(scene.settings, scene.particles);
   const ThroughputModel model{4e-6, 1e-7};
-  const RunPlan plan = plan_run(scene, solver, 2.0, model);
+  const RunPlan plan = plan_run(scene, solver, 2.0, 0.5, model);
   EXPECT_EQ(plan.fluid, 1000u);  // 10 x 10 x 10
   EXPECT_EQ(plan.boundary, scene.particles.count(sph::Kind::boundary));
   EXPECT_EQ(plan.dt_estimate_s, solver.dt_estimate());
@@ -218,5 +220,42 @@ TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
   EXPECT_EQ(plan.memory_bytes, 211u * scene.particles.size() + 16u * grid.cell_count() +
                                    static_cast<std::size_t>((4.0 * entries + 48.0) * 1000.0));
   EXPECT_EQ(plan.scheme, "viscous+yield+repulsion+implicit-viscosity, cubic-spline, h/dx 1.3");
-  EXPECT_FALSE(plan_run(scene, solver, 2.0, std::nullopt).wall_time_s);
+  EXPECT_FALSE(plan_run(scene, solver, 2.0, 0.5, std::nullopt).wall_time_s);
+}
+
+// The disk rule (docs/running.md): outputs at 0, 0.5, ..., 2 s, and one more for the final state
+// when the duration is not a whole number of intervals; the fluid in every snapshot, the walls
+// once; no pier, so no series; the VTU sizes those of the snapshot writer's layouts.
+TEST(Plan, CountsTheDiskOfTheRun) {
+  site::Site site;
+  site.name = "plan";
+  site::TankScene tank;
+  tank.tank_length_m = 0.6;
+  tank.tank_width_m = 0.2;
+  tank.tank_height_m = 0.3;
+  tank.column_length_m = 0.2;
+  tank.column_width_m = 0.2;
+  tank.column_height_m = 0.2;
+  site.scene = tank;
+  site.simulation.dx_m = 0.02;
+  const scene::Scene scene = scene::build_scene(site, tank_material());
+  const sph::Solver solver(scene.settings, scene.particles);
+  const DiskEstimate d = plan_run(scene, solver, 2.0, 0.5, std::nullopt).disk;
+  EXPECT_EQ(d.snapshots, 5u);
+  EXPECT_EQ(plan_run(scene, solver, 2.1, 0.5, std::nullopt).disk.snapshots, 6u);
+  EXPECT_EQ(plan_run(scene, solver, 0.3, 0.5, std::nullopt).disk.snapshots, 2u);
+  EXPECT_EQ(d.snapshot_particles, 1000u);
+  EXPECT_EQ(d.boundary_particles, scene.particles.count(sph::Kind::boundary));
+  EXPECT_EQ(d.series_rows, 0u);
+  EXPECT_EQ(d.series_bytes(), 0u);
+  EXPECT_EQ(d.snapshot_bytes(),
+            report::vtu_file_bytes(probe::SnapshotWriter::snapshot_layout(1000)));
+  EXPECT_EQ(d.boundary_bytes(),
+            report::vtu_file_bytes(probe::SnapshotWriter::boundary_layout(d.boundary_particles)));
+  // two grids of 2 dx cells over the 0.6 x 0.2 m floor at each output
+  EXPECT_EQ(d.deposit_cells, 15u * 5u);
+  EXPECT_EQ(d.total_bytes(),
+            5 * d.snapshot_bytes() + d.boundary_bytes() + d.deposit_bytes() + d.other_bytes());
+  // a checkpoint keeps 15 doubles, kind, group and id per particle
+  EXPECT_EQ(d.checkpoint_bytes(), scene.particles.size() * (15u * 8 + 1 + 2 + 4));
 }
