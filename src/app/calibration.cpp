@@ -134,7 +134,8 @@ json to_json(const Calibration& c) {
                        {"boundary", s.boundary},
                        {"steps", s.steps},
                        {"wall_s", s.wall_s},
-                       {"cpu_s", s.cpu_s}});
+                       {"cpu_s", s.cpu_s},
+                       {"boundary_only", s.boundary_only}});
   }
   return {{"machine",
            {{"cpu", c.machine.cpu}, {"threads", c.machine.threads}, {"build", c.machine.build}}},
@@ -157,7 +158,8 @@ Calibration from_json(const json& j) {
   for (const json& s : j.at("samples")) {
     c.samples.push_back({s.at("scene").get<std::string>(), s.at("fluid").get<std::size_t>(),
                          s.at("boundary").get<std::size_t>(), s.at("steps").get<long>(),
-                         s.at("wall_s").get<double>(), s.at("cpu_s").get<double>()});
+                         s.at("wall_s").get<double>(), s.at("cpu_s").get<double>(),
+                         s.value("boundary_only", false)});
   }
   return c;
 }
@@ -175,28 +177,58 @@ MachineKey this_machine(int threads) {
           fmt::format("pierflow {}, {}", PIERFLOW_BUILD_DESCRIPTION, program_digest())};
 }
 
+namespace {
+
+// Processor seconds per step over the thread count: the idle-machine wall time of a step.
+double step_time_s(const CalibrationSample& s, int threads) {
+  if (s.steps <= 0 || !(s.cpu_s > 0.0)) {
+    throw std::invalid_argument(fmt::format("calibration sample {} has no timed step", s.scene));
+  }
+  return s.cpu_s / static_cast<double>(threads) / static_cast<double>(s.steps);
+}
+
+}  // namespace
+
+double boundary_cost_floor_s(std::span<const CalibrationSample> samples, int threads) {
+  double floor_s = 0.0;
+  for (const CalibrationSample& s : samples) {
+    if (!s.boundary_only || s.boundary == 0) continue;
+    floor_s = std::max(floor_s, step_time_s(s, threads) / static_cast<double>(s.boundary));
+  }
+  return floor_s;
+}
+
 ThroughputModel fit_throughput(std::span<const CalibrationSample> samples, int threads) {
   if (threads <= 0) throw std::invalid_argument("calibration needs a positive thread count");
-  if (samples.empty()) throw std::invalid_argument("no calibration sample to fit");
   // Normal equations of min sum (a_f F + a_b B - t)^2 with t the wall time per step.
   double ff = 0, fb = 0, bb = 0, ft = 0, bt = 0;
+  std::size_t fitted = 0;
   for (const CalibrationSample& s : samples) {
-    if (s.steps <= 0 || !(s.cpu_s > 0.0)) {
-      throw std::invalid_argument(fmt::format("calibration sample {} has no timed step", s.scene));
-    }
+    const double t = step_time_s(s, threads);
+    if (s.boundary_only) continue;
     const double f = static_cast<double>(s.fluid), b = static_cast<double>(s.boundary);
-    const double t = s.cpu_s / static_cast<double>(threads) / static_cast<double>(s.steps);
     ff += f * f, fb += f * b, bb += b * b, ft += f * t, bt += b * t;
+    ++fitted;
   }
+  if (fitted == 0) throw std::invalid_argument("no calibration sample to fit");
   ThroughputModel model;
   const double det = ff * bb - fb * fb;
-  if (det > 1e-12 * ff * bb) {
+  const bool separable = det > 1e-12 * ff * bb;
+  if (separable) {
     model.fluid_s = (ft * bb - bt * fb) / det;
     model.boundary_s = (ff * bt - fb * ft) / det;
   }
-  if (!(det > 1e-12 * ff * bb) || model.boundary_s < 0.0 || model.fluid_s <= 0.0) {
+  // The least-squares a_f with a_b held at `boundary_s`.
+  const auto fluid_with = [&](double boundary_s) {
+    return ff > 0.0 ? (ft - boundary_s * fb) / ff : 0.0;
+  };
+  if (!separable || !(model.fluid_s > 0.0)) {
     model.boundary_s = 0.0;
-    model.fluid_s = ff > 0.0 ? ft / ff : 0.0;
+    model.fluid_s = fluid_with(0.0);
+  }
+  if (const double floor_s = boundary_cost_floor_s(samples, threads); model.boundary_s < floor_s) {
+    model.boundary_s = floor_s;
+    model.fluid_s = fluid_with(floor_s);
   }
   if (!(model.fluid_s > 0.0)) {
     throw std::invalid_argument("the calibration samples give no positive cost per fluid particle");
@@ -213,19 +245,24 @@ Calibration calibrate(const MachineKey& machine, const material::ResolvedMateria
   struct Case {
     const char* name;
     site::Site site;
+    bool boundary_only = false;
   };
   // The same column alone in a tight tank, in a wide one (four times the boundary), and a
-  // column three times as large: enough spread to separate the two costs.
+  // column three times as large: enough spread to separate the two costs; then a thin column in
+  // the wide tank, next to no fluid, whose time is nearly all boundary (the floor of a_b).
   const Case cases[] = {
       {"column 0.3 x 0.3 m in a 0.6 x 0.3 m tank", calibration_site(numerics, 0.6, 0.3, 0.3, 0.3)},
       {"column 0.3 x 0.3 m in a 1.8 x 0.9 m tank", calibration_site(numerics, 1.8, 0.9, 0.3, 0.3)},
       {"column 0.45 x 0.6 m in a 0.9 x 0.6 m tank",
        calibration_site(numerics, 0.9, 0.6, 0.45, 0.6)},
+      {"column 0.06 x 0.06 m in a 1.8 x 0.9 m tank (boundary only)",
+       calibration_site(numerics, 1.8, 0.9, 0.06, 0.06), true},
   };
   Calibration c;
   c.machine = machine;
   for (const Case& k : cases) {
     c.samples.push_back(time_scene(k.name, k.site, material, scene_options, options));
+    c.samples.back().boundary_only = k.boundary_only;
     const CalibrationSample& s = c.samples.back();
     if (log) {
       fmt::print(*log,

@@ -35,6 +35,9 @@ struct CalibrationSample {
   long steps = 0;       // steps of the timed block that counts (after the warm-up)
   double wall_s = 0.0;  // wall time of that block
   double cpu_s = 0.0;   // processor time of the process over the same steps (all threads)
+  // A scene of boundary and next to no fluid: it measures the least cost of a boundary
+  // particle-step, the floor of the fitted one, and takes no part in the fit itself.
+  bool boundary_only = false;
   // Processor time over wall time x threads: about 1 on an idle machine, less when other work
   // took the cores (the wall times are then upper bounds).
   double cpu_share(int threads) const {
@@ -62,11 +65,16 @@ inline constexpr double kBusyCpuShare = 0.85;
 // Least squares through the origin of the per-step time, t / steps = a_f N_f + a_b N_b, over
 // the samples, t being the processor time over the thread count: the wall time the steps take
 // on an otherwise idle machine (OpenMP's waiting threads spin, so an idle machine's processor
-// time is threads x wall time), and a figure that other work on the machine hardly changes. A
-// negative a_b (boundary cost lost in the noise) is set to 0 and a_f refitted alone. Throws
-// std::invalid_argument for no sample or samples that cannot separate the terms and give no
-// positive fluid cost.
+// time is threads x wall time), and a figure that other work on the machine hardly changes.
+// The boundary cost is held at or above its floor, boundary_cost_floor_s(): where the fit gives
+// less (the boundary term lost in the noise of scenes dominated by their fluid, or negative),
+// a_b is the floor and a_f is refitted with it. Throws std::invalid_argument for no sample or
+// samples that cannot separate the terms and give no positive fluid cost.
 ThroughputModel fit_throughput(std::span<const CalibrationSample> samples, int threads);
+// The floor of the boundary cost, s per boundary particle-step: the per-step time of a
+// boundary-only sample over its boundary particles (the largest, with several; 0 without any).
+// Its few fluid particles are counted in, so the floor errs high by their share of its time.
+double boundary_cost_floor_s(std::span<const CalibrationSample> samples, int threads);
 
 struct CalibrationOptions {
   double dx_m = 0.015;     // spacing of the calibration scenes

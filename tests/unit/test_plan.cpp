@@ -82,6 +82,48 @@ TEST(ThroughputFit, NegativeBoundaryCostFallsBackToFluidOnly) {
   EXPECT_NEAR(m.fluid_s, (8000 * t0 + 8000 * t1) / (2.0 * 8000 * 8000), 1e-15);
 }
 
+// Scenes dominated by their fluid, whose boundary is nearly all dry: the unconstrained fit
+// gives a_b = 0 (the wide tank took no longer than the narrow one, as measured), which would make
+// a flume of mostly boundary look cheaper than it is. The boundary-only scene (next to no fluid)
+// measures what a boundary particle-step costs at least, and the fit holds a_b there, refitting
+// a_f with it.
+TEST(ThroughputFit, BoundaryCostIsHeldAtTheFloorTheBoundaryOnlySceneMeasures) {
+  std::vector<CalibrationSample> samples{exact(8000, 9792, 3e-6, 0, 1),
+                                         exact(8000, 37952, 3e-6, 0, 1),
+                                         exact(24000, 18112, 3e-6, 0, 1)};
+  samples[1].cpu_s *= 0.98;  // the wide tank a little faster
+  const ThroughputModel unconstrained = fit_throughput(samples, 1);
+  EXPECT_EQ(unconstrained.boundary_s, 0.0);
+  // 0.3 ms per step for 37952 boundary particles and 320 fluid ones: about 8e-9 s each
+  CalibrationSample boundary_only = exact(320, 37952, 0.0, 8e-9, 1);
+  boundary_only.boundary_only = true;
+  samples.push_back(boundary_only);
+  EXPECT_DOUBLE_EQ(boundary_cost_floor_s(samples, 1), 8e-9);
+  const ThroughputModel m = fit_throughput(samples, 1);
+  EXPECT_DOUBLE_EQ(m.boundary_s, 8e-9);
+  // a_f is the least-squares one with a_b held there (the boundary-only sample not in the fit)
+  double ft = 0, ff = 0, fb = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double f = static_cast<double>(samples[k].fluid);
+    ft += f * samples[k].cpu_s / 100.0, ff += f * f, fb += f * samples[k].boundary;
+  }
+  EXPECT_NEAR(m.fluid_s, (ft - m.boundary_s * fb) / ff, 1e-18);
+  EXPECT_LT(m.fluid_s, unconstrained.fluid_s);
+  // The floor is what the boundary-only scene took, per boundary particle, at any thread count.
+  EXPECT_DOUBLE_EQ(boundary_cost_floor_s(std::vector{exact(320, 37952, 0.0, 8e-9, 4)}, 4), 0.0);
+  std::vector<CalibrationSample> four{exact(320, 37952, 0.0, 8e-9, 4)};
+  four[0].boundary_only = true;
+  EXPECT_DOUBLE_EQ(boundary_cost_floor_s(four, 4), 8e-9);
+  // A fit above the floor is kept as it is.
+  std::vector<CalibrationSample> clear{exact(8000, 9000, 3e-6, 2e-7, 1),
+                                       exact(8000, 38000, 3e-6, 2e-7, 1),
+                                       exact(24000, 18000, 3e-6, 2e-7, 1), boundary_only};
+  EXPECT_NEAR(fit_throughput(clear, 1).boundary_s, 2e-7, 1e-15);
+  EXPECT_NEAR(fit_throughput(clear, 1).fluid_s, 3e-6, 1e-15);
+  // The boundary-only scene alone is no fit.
+  EXPECT_THROW(fit_throughput(std::vector{boundary_only}, 1), std::invalid_argument);
+}
+
 TEST(ThroughputFit, RejectsWhatCannotBeFitted) {
   EXPECT_THROW(fit_throughput({}, 1), std::invalid_argument);
   std::vector<CalibrationSample> untimed{exact(8000, 9000, 3e-6, 0, 1)};
@@ -165,7 +207,7 @@ TEST(Calibrate, TimesThreeScenesOfTheRunsScheme) {
   options.timed_steps = 6;  // 3 blocks of 2
   site::Simulation numerics;
   const Calibration c = calibrate(this_machine(1), tank_material(), numerics, {}, options, nullptr);
-  ASSERT_EQ(c.samples.size(), 3u);
+  ASSERT_EQ(c.samples.size(), 4u);
   for (const CalibrationSample& s : c.samples) {
     EXPECT_GT(s.fluid, 0u);
     EXPECT_GT(s.boundary, 0u);
@@ -175,6 +217,14 @@ TEST(Calibrate, TimesThreeScenesOfTheRunsScheme) {
   EXPECT_EQ(c.samples[0].fluid, c.samples[1].fluid);
   EXPECT_GT(c.samples[1].boundary, 2 * c.samples[0].boundary);
   EXPECT_GT(c.samples[2].fluid, 2 * c.samples[0].fluid);
+  // the fourth is the boundary-only scene: the wide tank with next to no fluid, the floor of a_b
+  EXPECT_FALSE(c.samples[0].boundary_only || c.samples[1].boundary_only ||
+               c.samples[2].boundary_only);
+  EXPECT_TRUE(c.samples[3].boundary_only);
+  EXPECT_EQ(c.samples[3].boundary, c.samples[1].boundary);
+  EXPECT_LT(20 * c.samples[3].fluid, c.samples[1].fluid);
+  EXPECT_GT(c.model.boundary_s, 0.0);
+  EXPECT_GE(c.model.boundary_s, boundary_cost_floor_s(c.samples, 1));
   EXPECT_EQ(c.scheme, "viscous+yield+repulsion+implicit-viscosity, cubic-spline, h/dx 1.3");
   EXPECT_GT(c.model.fluid_s, 0.0);
   EXPECT_GE(c.model.boundary_s, 0.0);
