@@ -187,3 +187,52 @@ TEST(Plan, PrintsEveryPresetWithAnEstimate) {
             std::string::npos);
   EXPECT_EQ(run_program("plan '" + kSite.string() + "' --threads 0", scratch), 2);
 }
+
+// The plan marks as refused what `pierflow run` refuses, with the run's reason (the same
+// function decides, src/app/guards.hpp), for rows built and scaled alike, and notes the rows a
+// run would start only with --yes; every row it estimates has a disk figure.
+TEST(Plan, MarksTheRowsTheRunRefusesWithTheReason) {
+  report::test::ScratchDir scratch;
+  const fs::path sites = fs::path(PIERFLOW_SOURCE_DIR) / "sites";
+  ASSERT_EQ(run_program("plan '" + (sites / "tank-dambreak.yaml").string() +
+                            "' --threads 1 --calibration-steps 3",
+                        scratch),
+            0)
+      << report::read_file(scratch / "stderr.txt");
+  std::string text = report::read_file(scratch / "stdout.txt");
+  EXPECT_NE(text.find("\nquick          0.04  refused: piers[0]: the pier diameter 0.1 m spans "
+                      "only 2.5 particle spacings; at least 3 are needed (the largest spacing "
+                      "accepted is 0.0333 m)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find(" disk\n"), std::string::npos) << text;
+  // the run refuses the row the plan refuses, with the same words
+  ASSERT_EQ(run_program("run '" + (sites / "tank-dambreak.yaml").string() +
+                            "' --preset quick --out refused",
+                        scratch),
+            2);
+  EXPECT_NE(report::read_file(scratch / "stderr.txt")
+                .find("piers[0]: the pier diameter 0.1 m spans only 2.5 particle spacings"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(scratch / "refused"));
+
+  // The gully: quick is scaled (more than 2e6 fluid particles) and needs --yes; the finer
+  // presets are refused by the particle limit, not estimated.
+  ASSERT_EQ(run_program("plan '" + (sites / "gully-viscous-example.yaml").string() +
+                            "' --threads 1 --calibration-steps 3",
+                        scratch),
+            0)
+      << report::read_file(scratch / "stderr.txt");
+  text = report::read_file(scratch / "stdout.txt");
+  for (const char* row : {"\nstandard       0.02  refused: gives about 1.1e+08 fluid particles",
+                          "\nfine          0.015  refused: gives about 2.7e+08 fluid particles",
+                          "\npaper          0.01  refused: gives about 9e+08 fluid particles"}) {
+    EXPECT_NE(text.find(row), std::string::npos) << row << "\n" << text;
+  }
+  const std::size_t quick = text.find("\nquick ");
+  ASSERT_NE(quick, std::string::npos) << text;
+  const std::string quick_row = text.substr(quick + 1, text.find('\n', quick + 1) - quick - 1);
+  EXPECT_NE(quick_row.find("(scaled, not built)  needs --yes: estimated at"), std::string::npos)
+      << quick_row;
+  EXPECT_NE(quick_row.find("GB of output, more than 10 GB"), std::string::npos) << quick_row;
+}
