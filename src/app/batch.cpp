@@ -58,6 +58,21 @@ std::map<std::string, std::vector<fs::path>> shared_run_dirs(const BatchRequest&
   return by_dir;
 }
 
+// The site's outcome on one line: "   tiny-tank: complete, peak load 12.3 N on the impact face,
+// blockage low" or "   tiny-tank: failed (exit code 2): <the error's first line>".
+std::string outcome_line(const pages::BatchEntry& e, const fs::path& site, int code) {
+  const std::string name = e.site_name.empty() ? site.string() : e.site_name;
+  if (e.status == "complete") {
+    if (!e.peak_N) return fmt::format("   {}: complete", name);
+    return fmt::format("   {}: complete, peak load {:.3g} N on the impact face, blockage {}", name,
+                       *e.peak_N, e.blockage);
+  }
+  const std::string error = e.error.substr(0, e.error.find('\n'));
+  if (e.status == "interrupted") return fmt::format("   {}: interrupted", name);
+  return fmt::format("   {}: {} (exit code {}){}{}", name, e.status, code,
+                     error.empty() ? "" : ": ", error);
+}
+
 }  // namespace
 
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
@@ -77,6 +92,7 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
     if (stop_signal && stop_signal->load() != 0) {
       e.status = "not run";
       e.error = "the batch was interrupted";
+      fmt::print(out, "   {}: not run: the batch was interrupted\n", site.string());
       entries.push_back(e);
       if (code == kExitOk) code = kExitInterrupted;
       continue;
@@ -98,7 +114,9 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       }
       e.site_name = prepared.site.name;
       e.run_dir = prepared.run_dir.filename();
-      fmt::print(out, "== {} -> {}\n", site.string(), prepared.run_dir.string());
+      fmt::print(out, "== {} ({}) -> {}\n", prepared.site.name, site.string(),
+                 prepared.run_dir.string());
+      out.flush();
       RunControl control;
       control.progress = &err;
       control.progress_style = ProgressStyle::lines;
@@ -150,6 +168,8 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       site_code = kExitFailure;
     }
     if (code == kExitOk) code = site_code;
+    fmt::print(out, "{}\n", outcome_line(e, site, site_code));
+    out.flush();
     entries.push_back(std::move(e));
   }
   fs::create_directories(request.out_dir);

@@ -65,8 +65,10 @@ int report_outcome(const app::RunOutcome& outcome) {
 
 int run_command(const app::RunRequest& request, const std::string& resume_dir) {
   try {
-    const app::PreparedRun prepared =
-        resume_dir.empty() ? app::prepare_run(request) : app::prepare_resume(resume_dir, request);
+    // on a terminal, the build of a large scene shows its stages (docs/running.md)
+    app::StageProgress stages(::isatty(STDERR_FILENO) ? &std::cerr : nullptr);
+    const app::PreparedRun prepared = resume_dir.empty() ? app::prepare_run(request, &stages)
+                                                         : app::prepare_resume(resume_dir, request);
     app::RunControl control;
     control.out = &std::cout;
     control.progress = &std::cerr;

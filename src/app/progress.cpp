@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <utility>
 
 namespace pierflow::app {
 
@@ -77,6 +78,42 @@ void ProgressReporter::finish(const sph::Solver& solver) {
     *out_ << line(solver, now) << '\n' << std::flush;
   }
   printed_step_ = solver.steps();
+}
+
+void StageProgress::begin(std::string task) {
+  end();
+  if (!out_) return;
+  task_ = std::move(task);
+  open_ = true;
+  start_ = Clock::now();
+  print(task_ + " ...");
+}
+
+void StageProgress::stage(std::string_view stage) {
+  if (!open_) return;
+  const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+  print(fmt::format("{}: {} ... ({})", task_, stage, format_duration(s)));
+}
+
+void StageProgress::end() {
+  if (!open_) return;
+  open_ = false;
+  const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+  if (s < 1.0) {
+    *out_ << "\r\x1b[K" << std::flush;  // a task that took no time leaves no line
+  } else {
+    *out_ << fmt::format("\r{}: done in {}\x1b[K\n", task_, format_duration(s)) << std::flush;
+  }
+}
+
+void StageProgress::abandon() {
+  if (!open_) return;
+  open_ = false;
+  *out_ << "\r\x1b[K" << std::flush;
+}
+
+void StageProgress::print(std::string_view text) {
+  *out_ << '\r' << text << "\x1b[K" << std::flush;
 }
 
 }  // namespace pierflow::app

@@ -420,7 +420,8 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
 namespace {
 
 // prepare_run(), reading a site file without a `piers` section as `absent` says (site.hpp).
-PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
+PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent,
+                    StageProgress* progress = nullptr) {
   PreparedRun run;
   run.request = request;
   run.site = site::load_site(request.site_file, absent);
@@ -429,8 +430,16 @@ PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
   check_spacing_override(request, run.site);
   try {
     run.material = material::resolve_material(run.site.debris);
-    run.scene = scene::build_scene(run.site, run.material, run_scene_options(request));
+    scene::SceneOptions options = run_scene_options(request);
+    if (progress) {
+      progress->begin(fmt::format("building the scene of {} at dx = {:g} m", run.site.name,
+                                  run.site.simulation.dx_m));
+      options.on_stage = [progress](std::string_view stage) { progress->stage(stage); };
+    }
+    run.scene = scene::build_scene(run.site, run.material, options);
+    if (progress) progress->end();
   } catch (const std::invalid_argument& e) {
+    if (progress) progress->abandon();
     throw InputError(fmt::format("{}: {}", request.site_file.string(), e.what()));
   }
   run.resolution_label = resolution_label(run.site.simulation);
@@ -440,8 +449,8 @@ PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
 
 }  // namespace
 
-PreparedRun prepare_run(const RunRequest& request) {
-  return prepare(request, site::AbsentPiers::rejected);
+PreparedRun prepare_run(const RunRequest& request, StageProgress* progress) {
+  return prepare(request, site::AbsentPiers::rejected, progress);
 }
 
 std::string default_run_dir_name(const RunRequest& request) {
@@ -516,9 +525,14 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
   if (run.request.threads > 0) omp_set_num_threads(run.request.threads);
   const int threads = omp_get_max_threads();
 
+  // On a terminal, the set-up of a large scene shows what it is doing (progress.hpp).
+  StageProgress stages(control.progress_style == ProgressStyle::terminal ? control.progress
+                                                                         : nullptr);
   std::optional<sph::Solver> solver_storage;
   try {
+    stages.begin(fmt::format("setting up the solver ({} particles)", scene.particles.size()));
     solver_storage.emplace(scene.settings, scene.particles);
+    stages.end();
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: the solver rejects the scene: {}",
                                  run.request.site_file.string(), e.what()));
@@ -711,6 +725,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     // Every snapshot holds the fluid and the piers; the walls and floors are written once.
     std::vector<std::uint16_t> pier_groups;
     for (const scene::PierRegion& p : scene.piers) pier_groups.push_back(p.group);
+    stages.begin("writing the fixed boundary and the first snapshot");
     if (resume) {
       snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene), solver,
                         pier_groups, resume->snapshots);
@@ -719,6 +734,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                         pier_groups);
       snapshots->write(solver);
     }
+    stages.end();
 
     outcome.status = RunStatus::complete;
     try {

@@ -95,9 +95,12 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
 sph::ViscousScheme parse_viscous_scheme(const std::string& text, const char* option);
 std::string_view to_string(sph::ViscousScheme scheme);
 
+class StageProgress;  // progress.hpp
+
 // Reads and checks the site, applies the overrides, resolves the material and builds the scene.
 // Throws site::SiteError for a bad site file and InputError for bad options; writes nothing.
-PreparedRun prepare_run(const RunRequest& request);
+// `progress` (may be null) shows the scene's build on a terminal.
+PreparedRun prepare_run(const RunRequest& request, StageProgress* progress = nullptr);
 
 // The name of the run directory prepare_run() makes for the request without --out:
 // <site.name>-<resolution>. Reads the site file only; throws as prepare_run() does.

@@ -223,10 +223,15 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
         "the site's artificial viscosity alpha must be finite and not negative");
   }
   const double dx = options.dx_m.value_or(site.simulation.dx_m);
+  const auto stage = [&options](std::string_view name) {
+    if (options.on_stage) options.on_stage(name);
+  };
+  stage("fluid and walls");
   detail::Layout layout =
       site.scene_type() == site::SceneType::flume
           ? detail::flume_layout(std::get<site::FlumeScene>(site.scene), dx, options)
           : detail::tank_layout(std::get<site::TankScene>(site.scene), dx, options);
+  stage("piers");
   detail::add_piers(layout, site.piers, dx, options.pier_layers);
   if (layout.fluid.empty()) throw std::invalid_argument("the scene holds no fluid particle");
 
@@ -280,6 +285,7 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
                         scene.regime.reynolds > kLowerCriticalReynolds);
   s.smagorinsky_cs = closure ? kSmagorinskyConstant : 0.0;
 
+  stage("particles");
   sph::ParticleSet& p = scene.particles;
   for (std::size_t i = 0; i < layout.fluid.size(); ++i) {
     const Vec3& x = layout.fluid[i];
@@ -291,6 +297,7 @@ Scene build_scene(const site::Site& site, const material::ResolvedMaterial& mate
                    b.normal[2], b.depth_m);
   }
   const double support = sph::support_over_h(s.kernel) * s.h_over_dx * dx;
+  stage("boundary density");
   detail::extrapolate_boundary_density(p, s.rho0_kg_m3, s.c0_m_s, g, support);
 
   // Domain: the particles' bounding box and three support radii around it.

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "batch.hpp"
 #include "pierflow/report/atomic_file.hpp"
@@ -90,6 +92,36 @@ TEST(AppRun, ProgressCountsThisSessionOnly) {
   progress.finish(solver);
   EXPECT_NE(out.str().find("step 5 "), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("ETA ?  0 particle-steps/s"), std::string::npos) << out.str();
+}
+
+// The stages before the first step show on a terminal: a line refreshed in place, ended with the
+// task's time, or wiped when the task took less than a second; nothing without a terminal.
+TEST(AppRun, StageProgressShowsLongTasksOnly) {
+  std::ostringstream out;
+  {
+    app::StageProgress stages(&out);
+    stages.begin("building the scene");
+    stages.stage("piers");
+    stages.end();
+  }
+  EXPECT_NE(out.str().find("\rbuilding the scene: piers ... (0s)"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("done in"), std::string::npos) << out.str();
+  EXPECT_TRUE(out.str().ends_with("\r\x1b[K")) << out.str();  // wiped
+  out.str("");
+  {
+    app::StageProgress stages(&out);
+    stages.begin("setting up the solver");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    stages.end();
+    stages.begin("a task an error ends");
+  }
+  EXPECT_NE(out.str().find("\rsetting up the solver: done in 1s\x1b[K\n"), std::string::npos)
+      << out.str();
+  EXPECT_TRUE(out.str().ends_with("a task an error ends ...\x1b[K\r\x1b[K")) << out.str();
+  app::StageProgress silent(nullptr);
+  silent.begin("nothing");
+  silent.stage("at all");
+  silent.end();
 }
 
 TEST(AppRun, SiteSpacingNamesTheRunDirectory) {
@@ -337,6 +369,29 @@ TEST(AppBatch, RefusesSitesThatShareARunDirectoryInEveryShard) {
     EXPECT_NE(err.str().find((dir / "north" / "tiny.yaml").string()), std::string::npos);
     EXPECT_FALSE(fs::exists(dir / "out" / "tiny-tank-dx0.02")) << shard;
   }
+}
+
+// Each site's lines on standard output name it and say how it ended.
+TEST(AppBatch, NamesEachSiteAndItsOutcome) {
+  ScratchDir dir;
+  fs::copy_file(kSite, dir / "tiny.yaml");
+  report::write_file_atomic(dir / "broken.yaml", "site: [\n");
+  app::BatchRequest request;
+  request.sites = {dir / "tiny.yaml", dir / "broken.yaml"};
+  request.out_dir = dir / "out";
+  request.overrides.duration_s = 0.002;
+  request.overrides.threads = 1;
+  std::ostringstream out, err;
+  EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitBadInput);
+  const std::string text = out.str();
+  EXPECT_NE(text.find("== tiny-tank (" + (dir / "tiny.yaml").string() + ") -> "), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n   tiny-tank: complete, peak load "), std::string::npos) << text;
+  EXPECT_NE(text.find(", blockage "), std::string::npos) << text;
+  EXPECT_NE(text.find("\n   " + (dir / "broken.yaml").string() +
+                      ": failed (exit code 2): bad site file\n"),
+            std::string::npos)
+      << text;
 }
 
 TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {

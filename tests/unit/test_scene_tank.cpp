@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "pierflow/material/material.hpp"
 #include "pierflow/scene/scene.hpp"
@@ -132,6 +134,21 @@ TEST(TankScene, DryFloorNarrowColumnAndPierAgainstAWall) {
   EXPECT_NEAR(static_cast<double>(s.particles.count(Kind::fluid)), target, slack * target);
   ps::testing::expect_scene_invariants(s, [](double, double, double z) { return z <= 0.0; });
   ps::testing::expect_pier_layers(s, 3);
+}
+
+// The build names its stages as it starts them (for progress on large scenes), in order, and
+// the scene is the same with or without someone listening.
+TEST(TankScene, BuildReportsItsStages) {
+  const Built b = build(kDryTank);
+  std::vector<std::string> stages;
+  ps::SceneOptions options;
+  options.on_stage = [&stages](std::string_view stage) { stages.emplace_back(stage); };
+  const ps::Scene s =
+      ps::build_scene(b.site, pierflow::material::resolve_material(b.site.debris), options);
+  EXPECT_EQ(stages, (std::vector<std::string>{"fluid and walls", "piers", "particles",
+                                              "boundary density"}));
+  EXPECT_EQ(s.particles.x, b.scene.particles.x);
+  EXPECT_EQ(s.particles.rho, b.scene.particles.rho);
 }
 
 TEST(TankScene, YieldStressFollowsTheMaterial) {

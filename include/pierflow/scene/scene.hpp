@@ -5,8 +5,10 @@
 // (docs/scenes.md). Nothing here knows of YAML.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pierflow/material/material.hpp"
@@ -87,6 +89,10 @@ struct SceneOptions {
   // choice (docs/scenes.md).
   std::optional<sph::ViscousScheme> viscous_scheme;
   std::optional<double> implicit_tolerance;
+  // Called with the name of each stage of the build as it starts ("fluid and walls", "piers",
+  // "particles", "boundary density"), for progress on scenes of millions of particles; may be
+  // empty.
+  std::function<void(std::string_view stage)> on_stage;
 };
 
 // Builds the scene of `site` with `material` (docs/scenes.md). Throws std::invalid_argument for
