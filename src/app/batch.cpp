@@ -58,14 +58,19 @@ std::map<std::string, std::vector<fs::path>> shared_run_dirs(const BatchRequest&
   return by_dir;
 }
 
-// The site's outcome on one line: "   tiny-tank: complete, peak load 12.3 N on the impact face,
-// blockage low" or "   tiny-tank: failed (exit code 2): <the error's first line>".
+// The site's outcome on one line: "   tiny-tank: complete, verdict pass, peak load 12.3 N on the
+// impact face, blockage low", "   tiny-tank: not assessed (exit code 4): <why>" or
+// "   tiny-tank: failed (exit code 2): <the error's first line>".
 std::string outcome_line(const pages::BatchEntry& e, const fs::path& site, int code) {
   const std::string name = e.site_name.empty() ? site.string() : e.site_name;
   if (e.status == "complete") {
-    if (!e.peak_N) return fmt::format("   {}: complete", name);
-    return fmt::format("   {}: complete, peak load {:.3g} N on the impact face, blockage {}", name,
-                       *e.peak_N, e.blockage);
+    std::string line = fmt::format("   {}: complete", name);
+    if (!e.verdict.empty()) line += fmt::format(", verdict {}", e.verdict);
+    if (e.peak_N) {
+      line += fmt::format(", peak load {:.3g} N on the impact face, blockage {}", *e.peak_N,
+                          e.blockage);
+    }
+    return line;
   }
   const std::string error = e.error.substr(0, e.error.find('\n'));
   if (e.status == "interrupted") return fmt::format("   {}: interrupted", name);

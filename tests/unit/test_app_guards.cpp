@@ -143,7 +143,8 @@ TEST(Confirmation, RunBatchAndStudyNeedYes) {
   EXPECT_NE(report::read_file(dir / "batch" / "index.md").find("give --yes"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "batch" / "tiny-tank-dx0.02"));
   batch.overrides.confirmed = true;
-  EXPECT_EQ(run_batch(batch, out, err, nullptr), kExitOk) << err.str();
+  // it runs: 0.002 s of flow, which does not reach the pier, so it is not assessed (exit code 4)
+  EXPECT_EQ(run_batch(batch, out, err, nullptr), kExitNotAssessed) << err.str();
   EXPECT_TRUE(fs::exists(dir / "batch" / "tiny-tank-dx0.02" / "summary.json"));
 
   StudyRequest study;

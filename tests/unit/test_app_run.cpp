@@ -379,19 +379,28 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   app::BatchRequest request;
   request.sites = {dir / "tiny.yaml", dir / "broken.yaml"};
   request.out_dir = dir / "out";
-  request.overrides.duration_s = 0.002;
+  request.overrides.duration_s = 0.25;  // the front reaches the pier at about 0.19 s
   request.overrides.threads = 1;
   std::ostringstream out, err;
   EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitBadInput);
-  const std::string text = out.str();
+  std::string text = out.str();
   EXPECT_NE(text.find("== tiny-tank (" + (dir / "tiny.yaml").string() + ") -> "), std::string::npos)
       << text;
-  EXPECT_NE(text.find("\n   tiny-tank: complete, peak load "), std::string::npos) << text;
-  EXPECT_NE(text.find(", blockage "), std::string::npos) << text;
+  EXPECT_NE(text.find("\n   tiny-tank: complete, verdict "), std::string::npos) << text;
+  EXPECT_NE(text.find(", peak load "), std::string::npos) << text;
+  EXPECT_NE(text.find(" N on the impact face, blockage "), std::string::npos) << text;
   EXPECT_NE(text.find("\n   " + (dir / "broken.yaml").string() +
                       ": failed (exit code 2): bad site file\n"),
             std::string::npos)
       << text;
+  // A flow that has not reached the pier by the end: not assessed, and why.
+  request.sites = {dir / "tiny.yaml"};
+  request.out_dir = dir / "short";
+  request.overrides.duration_s = 0.002;
+  out.str("");
+  EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitNotAssessed);
+  text = out.str();
+  EXPECT_NE(text.find("\n   tiny-tank: not assessed (exit code 4): "), std::string::npos) << text;
 }
 
 TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {
