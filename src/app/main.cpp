@@ -65,8 +65,10 @@ int report_outcome(const app::RunOutcome& outcome) {
 
 int run_command(const app::RunRequest& request, const std::string& resume_dir) {
   try {
-    const app::PreparedRun prepared =
-        resume_dir.empty() ? app::prepare_run(request) : app::prepare_resume(resume_dir, request);
+    // on a terminal, the build of a large scene shows its stages (docs/running.md)
+    app::StageProgress stages(::isatty(STDERR_FILENO) ? &std::cerr : nullptr);
+    const app::PreparedRun prepared = resume_dir.empty() ? app::prepare_run(request, &stages)
+                                                         : app::prepare_resume(resume_dir, request);
     app::RunControl control;
     control.out = &std::cout;
     control.progress = &std::cerr;
@@ -156,6 +158,8 @@ int main(int argc, char** argv) {
   CLI::Option* checkpoint_option = run->add_option(
       "--checkpoint-every", checkpoint_min,
       "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");
+  run->add_flag("--yes", request.confirmed,
+                "run even when the run is estimated at more than 6 h or 10 GB of output");
   run->add_option("--resume", resume_dir, "continue the stopped run in RUN_DIR from its checkpoint")
       ->excludes(site_option, preset_option, dx_option, duration_option, closure_option,
                  alpha_option, out_option, eta_max_option, viscous_option, tolerance_option,

@@ -18,6 +18,7 @@
 #include "calibration.hpp"
 #include "checkpoint.hpp"
 #include "documents.hpp"
+#include "guards.hpp"
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/probe/deposit.hpp"
 #include "pierflow/probe/pier_sampler.hpp"
@@ -120,52 +121,11 @@ void apply_overrides(const RunRequest& request, site::Simulation& simulation) {
   }
 }
 
-// The resolution guard (pierflow/site/resolution.hpp) on a spacing given on the command line; the
-// site loader has checked the file's own. Throws InputError naming every size the spacing does
-// not resolve and the spacings accepted.
+// The resolution guard on a spacing given on the command line (guards.hpp); the site loader has
+// checked the file's own.
 void check_spacing_override(const RunRequest& request, const site::Site& site) {
-  if (!request.preset && !request.dx_m) return;
-  const double dx = site.simulation.dx_m;
-  const std::string option =
-      request.dx_m ? fmt::format("--dx {:g}", dx)
-                   : fmt::format("--preset {} (dx = {:g} m)", site::to_string(*request.preset), dx);
-  std::string problems;
-  for (const site::ResolutionLimit& limit : site::resolution_limits(site)) {
-    const double spacings = limit.size_m / dx;
-    if (spacings >= limit.min_spacings) continue;
-    problems += fmt::format(
-        "\n  {}: {} {:.4g} m spans only {:.2g} particle spacings; at least "
-        "{:.3g} are needed",
-        limit.path, limit.what, limit.size_m, spacings, limit.min_spacings);
-  }
-  if (const auto* t = std::get_if<site::TankScene>(&site.scene);
-      t && t->still_depth_m > 0.0 && t->still_depth_m < dx) {
-    problems += fmt::format("\n  scene.still_depth_m: {:g} m is thinner than one spacing",
-                            t->still_depth_m);
-  }
-  if (!problems.empty()) {
-    throw InputError(
-        fmt::format("{}: the spacing is too coarse for site {}:{}\nthe largest "
-                    "spacing accepted is {:.3g} m",
-                    option, site.name, problems, site::largest_accepted_dx_m(site)));
-  }
-  const double particles = site::released_volume_m3(site) / std::pow(dx, 3);
-  if (particles > site::kMaxFluidParticles) {
-    throw InputError(fmt::format(
-        "{}: gives about {:.2g} fluid particles, more than the {:.0e} "
-        "accepted; the smallest spacing accepted is {:.3g} m",
-        option, particles, site::kMaxFluidParticles, site::smallest_accepted_dx_m(site)));
-  }
-}
-
-// The stored throughput calibration for this run's scheme, if any; a store that cannot be read
-// only means there is no estimate.
-std::optional<Calibration> stored_calibration(const sph::SolverSettings& settings, int threads) {
-  try {
-    return find_calibration(load_calibrations(calibration_store_path()), this_machine(threads),
-                            scheme_key(settings));
-  } catch (const std::exception&) {
-    return std::nullopt;
+  if (const std::optional<Refusal> refusal = spacing_refusal(request, site)) {
+    throw InputError(refusal->message());
   }
 }
 
@@ -173,7 +133,16 @@ std::string source_note(material::ValueSource source) {
   return source == material::ValueSource::site ? "site file" : "mapping";
 }
 
-void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& solver, int threads) {
+// The plan of what is left of the run: all of it, or what a resumed run has still to do.
+RunPlan remaining_plan(const PreparedRun& run, const sph::Solver& solver,
+                       const std::optional<Calibration>& calibration) {
+  return plan_run(run.scene, solver, run.site.simulation.duration_s - solver.time(),
+                  run.site.simulation.output_interval_s,
+                  calibration ? std::optional(calibration->model) : std::nullopt);
+}
+
+void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& solver, int threads,
+                const RunPlan& plan, const std::optional<Calibration>& calibration) {
   const material::ResolvedMaterial& m = run.material;
   const material::DebrisInput& in = run.site.debris;
   const scene::Scene& scene = run.scene;
@@ -218,9 +187,6 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
              "{} at least {:.0f} steps\n",
              dt, duration, solver.time() > 0.0 ? "left take" : "takes", std::ceil(duration / dt));
   const std::size_t per_particle = solver_bytes_per_particle(solver.particles());
-  const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
-  const RunPlan plan = plan_run(scene, solver, duration,
-                                calibration ? std::optional(calibration->model) : std::nullopt);
   fmt::print(out,
              "memory: about {:.1f} MiB in the solver ({} particles x {} bytes, the cell grids "
              "and the neighbour lists)\n",
@@ -236,6 +202,13 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
                "with threads: {} (pierflow plan measures one)\n",
                plan.scheme, threads);
   }
+  const DiskEstimate& d = plan.disk;
+  fmt::print(out,
+             "disk: about {} ({} snapshots x {}, the fixed boundary {}, series {}, deposit maps "
+             "{}; docs/running.md), and a checkpoint of {} while the run is not complete\n",
+             disk_size(d.total_bytes()), d.snapshots, disk_size(d.snapshot_bytes()),
+             disk_size(d.boundary_bytes()), disk_size(d.series_bytes()),
+             disk_size(d.deposit_bytes()), disk_size(d.checkpoint_bytes()));
   fmt::print(out, "threads: {}\n", threads);
   fmt::print(out, "output: {} (snapshots every {:g} s{})\n", run.run_dir.string(),
              run.site.simulation.output_interval_s,
@@ -447,7 +420,8 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
 namespace {
 
 // prepare_run(), reading a site file without a `piers` section as `absent` says (site.hpp).
-PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
+PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent,
+                    StageProgress* progress = nullptr) {
   PreparedRun run;
   run.request = request;
   run.site = site::load_site(request.site_file, absent);
@@ -456,8 +430,16 @@ PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
   check_spacing_override(request, run.site);
   try {
     run.material = material::resolve_material(run.site.debris);
-    run.scene = scene::build_scene(run.site, run.material, run_scene_options(request));
+    scene::SceneOptions options = run_scene_options(request);
+    if (progress) {
+      progress->begin(fmt::format("building the scene of {} at dx = {:g} m", run.site.name,
+                                  run.site.simulation.dx_m));
+      options.on_stage = [progress](std::string_view stage) { progress->stage(stage); };
+    }
+    run.scene = scene::build_scene(run.site, run.material, options);
+    if (progress) progress->end();
   } catch (const std::invalid_argument& e) {
+    if (progress) progress->abandon();
     throw InputError(fmt::format("{}: {}", request.site_file.string(), e.what()));
   }
   run.resolution_label = resolution_label(run.site.simulation);
@@ -467,14 +449,18 @@ PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent) {
 
 }  // namespace
 
-PreparedRun prepare_run(const RunRequest& request) {
-  return prepare(request, site::AbsentPiers::rejected);
+PreparedRun prepare_run(const RunRequest& request, StageProgress* progress) {
+  return prepare(request, site::AbsentPiers::rejected, progress);
 }
 
 std::string default_run_dir_name(const RunRequest& request) {
+  return run_dir_name(requested_site(request));
+}
+
+site::Site requested_site(const RunRequest& request) {
   site::Site site = site::load_site(request.site_file);
   apply_overrides(request, site.simulation);
-  return run_dir_name(site);
+  return site;
 }
 
 PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides) {
@@ -539,9 +525,14 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
   if (run.request.threads > 0) omp_set_num_threads(run.request.threads);
   const int threads = omp_get_max_threads();
 
+  // On a terminal, the set-up of a large scene shows what it is doing (progress.hpp).
+  StageProgress stages(control.progress_style == ProgressStyle::terminal ? control.progress
+                                                                         : nullptr);
   std::optional<sph::Solver> solver_storage;
   try {
+    stages.begin(fmt::format("setting up the solver ({} particles)", scene.particles.size()));
     solver_storage.emplace(scene.settings, scene.particles);
+    stages.end();
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: the solver rejects the scene: {}",
                                  run.request.site_file.string(), e.what()));
@@ -560,7 +551,14 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                                    (run.run_dir / kCheckpointFile).string()));
     }
   }
-  if (control.out) print_plan(*control.out, run, solver, threads);
+  const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
+  const RunPlan plan = remaining_plan(run, solver, calibration);
+  if (control.out) print_plan(*control.out, run, solver, threads, plan, calibration);
+  // A long or large run starts only when confirmed; a resumed one was when it started.
+  if (const std::optional<std::string> why = confirmation_reason(plan, threads);
+      why && !resume && !run.request.confirmed) {
+    throw InputError(confirmation_error(run, *why));
+  }
   std::optional<RunDirLock> lock;  // held to the end, the final assessment included
   try {
     // An existing directory is locked before anything in it changes; a new one once made.
@@ -631,6 +629,9 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
         {"site", "site.yaml"},
         {"parameters", "parameters.json"},
         {"snapshots_pvd", "snapshots.pvd"},
+        {"snapshots_boundary", snapshots && snapshots->boundary_particles() > 0
+                                   ? json(probe::SnapshotWriter::boundary_file().generic_string())
+                                   : json(nullptr)},
         {"deposit_dir", "deposit"},
         {"snapshots", snapshots ? snapshots->count() : 0},
         {"series", nullptr},
@@ -721,13 +722,19 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                         series_comments(run));
       }
     }
+    // Every snapshot holds the fluid and the piers; the walls and floors are written once.
+    std::vector<std::uint16_t> pier_groups;
+    for (const scene::PierRegion& p : scene.piers) pier_groups.push_back(p.group);
+    stages.begin("writing the fixed boundary and the first snapshot");
     if (resume) {
-      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene),
-                        resume->snapshots);
+      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene), solver,
+                        pier_groups, resume->snapshots);
     } else {
-      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene));
+      snapshots.emplace(run.run_dir, simulation.output_interval_s, deposit_region(scene), solver,
+                        pier_groups);
       snapshots->write(solver);
     }
+    stages.end();
 
     outcome.status = RunStatus::complete;
     try {

@@ -63,6 +63,8 @@ struct RunRequest {
   std::optional<double> checkpoint_interval_min;
   // Replace a completed run in the run directory (--force); without it one is refused.
   bool force = false;
+  // `--yes`: run even when the run is estimated to be long or large (guards.hpp).
+  bool confirmed = false;
 };
 
 inline constexpr double kDefaultCheckpointInterval_min = 10.0;
@@ -93,13 +95,19 @@ site::TurbulenceClosure parse_closure(const std::string& text, const char* optio
 sph::ViscousScheme parse_viscous_scheme(const std::string& text, const char* option);
 std::string_view to_string(sph::ViscousScheme scheme);
 
+class StageProgress;  // progress.hpp
+
 // Reads and checks the site, applies the overrides, resolves the material and builds the scene.
 // Throws site::SiteError for a bad site file and InputError for bad options; writes nothing.
-PreparedRun prepare_run(const RunRequest& request);
+// `progress` (may be null) shows the scene's build on a terminal.
+PreparedRun prepare_run(const RunRequest& request, StageProgress* progress = nullptr);
 
 // The name of the run directory prepare_run() makes for the request without --out:
 // <site.name>-<resolution>. Reads the site file only; throws as prepare_run() does.
 std::string default_run_dir_name(const RunRequest& request);
+// The site of the request with its overrides applied (what prepare_run() builds the scene of,
+// before the guards of guards.hpp). Reads the site file only; throws as prepare_run() does.
+site::Site requested_site(const RunRequest& request);
 
 // The run stopped in `run_dir`, to be continued from its checkpoint (docs/running.md): the site
 // is read from the run directory's copy `site.yaml`, with the overrides the run was started with
