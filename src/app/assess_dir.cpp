@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include "pierflow/pages/pages.hpp"
+#include "pierflow/report/quantity.hpp"
 
 namespace pierflow::app {
 
@@ -72,9 +73,9 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
     fmt::print(out, "  net load:      peak {} at t = {:.3g} s; static {}\n",
                pages::format_force(N.peak_N), N.peak_time_s, static_line(N));
     fmt::print(out,
-               "  pier base:     peak shear {} at t = {:.3g} s; peak overturning moment {:.3g} N m "
-               "at t = {:.3g} s, resultant {} above the base\n",
-               pages::format_force(f.shear_peak_N), f.shear_peak_time_s, f.moment_peak_N_m,
+               "  pier base:     peak shear {} at t = {:.3g} s; peak overturning moment {} at "
+               "t = {:.3g} s, resultant {} above the base\n",
+               pages::format_force(f.shear_peak_N), f.shear_peak_time_s, report::format_moment(f.moment_peak_N_m),
                f.moment_peak_time_s,
                f.peak_height_m ? fmt::format("{:.3g} m", *f.peak_height_m) : "-");
   }

@@ -11,6 +11,7 @@
 
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/report/quantity.hpp"
 
 namespace pierflow::app {
 namespace fs = std::filesystem;
@@ -58,17 +59,18 @@ std::map<std::string, std::vector<fs::path>> shared_run_dirs(const BatchRequest&
   return by_dir;
 }
 
-// The site's outcome on one line: "   tiny-tank: complete, verdict pass, peak load 12.3 N on the
-// impact face, blockage low", "   tiny-tank: not assessed (exit code 4): <why>" or
-// "   tiny-tank: failed (exit code 2): <the error's first line>".
-std::string outcome_line(const pages::BatchEntry& e, const fs::path& site, int code) {
-  const std::string name = e.site_name.empty() ? site.string() : e.site_name;
+// The site's outcome on one line, named as in the index (pages::batch_site_label):
+// "   sites/t.yaml (tiny-tank): complete, verdict pass, peak load 12.3 N on the impact face,
+// blockage low", "   ...: not assessed (exit code 4): <why>" or "   sites/b.yaml: failed (exit
+// code 2): <the error's first line>".
+std::string outcome_line(const pages::BatchEntry& e, int code) {
+  const std::string name = pages::batch_site_label(e);
   if (e.status == "complete") {
     std::string line = fmt::format("   {}: complete", name);
     if (!e.verdict.empty()) line += fmt::format(", verdict {}", e.verdict);
     if (e.peak_N) {
-      line += fmt::format(", peak load {:.3g} N on the impact face, blockage {}", *e.peak_N,
-                          e.blockage);
+      line += fmt::format(", peak load {} on the impact face, blockage {}",
+                          report::format_force(*e.peak_N), e.blockage);
     }
     return line;
   }
@@ -157,9 +159,12 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
         e.blockage = summary.at("risk").at("blockage").get<std::string>();
       }
     } catch (const site::SiteError& ex) {
-      for (const site::Diagnostic& d : ex.diagnostics()) err << site::to_string(d) << '\n';
       e.status = "failed";
-      e.error = "bad site file";
+      e.error = "bad site file";  // then its diagnostics, a line each
+      for (const site::Diagnostic& d : ex.diagnostics()) {
+        err << site::to_string(d) << '\n';
+        e.error += "\n" + site::to_string(d);
+      }
       site_code = kExitBadInput;
     } catch (const InputError& ex) {
       fmt::print(err, "pierflow: error: {}\n", ex.what());
@@ -173,7 +178,7 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       site_code = kExitFailure;
     }
     if (code == kExitOk) code = site_code;
-    fmt::print(out, "{}\n", outcome_line(e, site, site_code));
+    fmt::print(out, "{}\n", outcome_line(e, site_code));
     out.flush();
     entries.push_back(std::move(e));
   }

@@ -20,7 +20,7 @@ void add_assess_command(CLI::App& cli, int& exit_code) {
   auto settings = std::make_shared<assess::Settings>();
   cmd->add_option("--cutoff", settings->filter.cutoff_Hz,
                   "cut-off of the low-pass force filter, Hz (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   cmd->add_option("RUN_DIR", *dir, "run directory written by `pierflow run`")->required();
   cmd->callback([dir, settings, &exit_code] {
     exit_code = run_command_body<assess::RunDirError>([&] {

@@ -42,17 +42,17 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
   o->preset_option = cmd->add_option("--preset", o->preset, "resolution preset for every site")
                          ->check(CLI::IsMember({"quick", "standard", "fine", "paper"}));
   o->dx_option = cmd->add_option("--dx", o->dx_m, "particle spacing, m, for every site")
-                     ->check(CLI::PositiveNumber);
+                     ->check(positive());
   o->duration_option =
       cmd->add_option("--duration", o->duration_s, "simulated time, s, for every site")
-          ->check(CLI::PositiveNumber);
+          ->check(positive());
   o->closure_option =
       cmd->add_option("--closure", o->closure, "turbulence closure for every site: auto, on, off")
           ->check(CLI::IsMember({"auto", "on", "off"}));
   o->alpha_option = cmd->add_option("--artificial-viscosity", o->alpha,
                                     "Monaghan alpha in [0, 1] for every site, 0 = off")
-                        ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+                        ->check(in_range(0.0, 1.0));
+  cmd->add_option("--threads", o->threads, "OpenMP threads")->check(positive());
   cmd->add_flag("--force", o->force, "replace the completed runs of the sites in DIR");
   cmd->add_flag("--yes", o->confirmed,
                 "run every site even when its run is estimated at more than 6 h or 10 GB");

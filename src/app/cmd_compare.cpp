@@ -22,7 +22,7 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
   auto settings = std::make_shared<assess::Settings>();
   cmd->add_option("--cutoff", settings->filter.cutoff_Hz,
                   "cut-off of the low-pass force filter, Hz (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   auto out = std::make_shared<std::string>();
   cmd->add_option("RUN_DIR", *dirs, "run directories (two or more)")->required()->expected(2, -1);
   cmd->add_option("--out", *out, "directory for compare.html, compare.md and figures/")->required();

@@ -274,10 +274,10 @@ Subcommand register_plan_command(CLI::App& cli) {
       "plan", "particles, memory, steps and estimated wall time of every resolution preset");
   plan->add_option("SITE", options->site_file, "site file (YAML, docs/site-format.md)")->required();
   plan->add_option("--threads", options->threads, "OpenMP threads the runs would use")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   CLI::Option* duration_option =
       plan->add_option("--duration", *duration, "simulated time, s; overrides the site's")
-          ->check(CLI::PositiveNumber);
+          ->check(positive());
   CLI::Option* closure_option =
       plan->add_option("--closure", *closure,
                        "turbulence closure: auto, on or off; overrides the site's")
@@ -285,12 +285,12 @@ Subcommand register_plan_command(CLI::App& cli) {
   CLI::Option* alpha_option =
       plan->add_option("--artificial-viscosity", *alpha,
                        "Monaghan alpha in [0, 1], 0 = off; overrides the site's")
-          ->check(CLI::Range(0.0, 1.0));
+          ->check(in_range(0.0, 1.0));
   plan->add_flag("--calibrate", options->calibrate,
                  "measure the throughput of this machine again (else the stored calibration)");
   plan->add_option("--calibration-steps", options->calibration_steps,
                    "timed steps per calibration scene")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   return {plan, [=] {
             if (*duration_option) options->duration_s = *duration;
             if (*alpha_option) options->artificial_viscosity_alpha = *alpha;

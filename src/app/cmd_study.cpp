@@ -88,30 +88,30 @@ Subcommand register_study_command(CLI::App& cli) {
   study->add_option("--dx", o->request.dx_m, "particle spacings, m (at least 2, comma-separated)")
       ->required()
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   study->add_option("--kernel", o->kernels, "kernels to compare: cubic, wendland")->delimiter(',');
   study
       ->add_option("--h-over-dx", o->request.h_over_dx,
                    fmt::format("smoothing length over spacing, in [{:g}, {:g}]", sph::kMinHOverDx,
                                sph::kMaxHOverDx))
       ->delimiter(',')
-      ->check(CLI::Range(sph::kMinHOverDx, sph::kMaxHOverDx));
+      ->check(in_range(sph::kMinHOverDx, sph::kMaxHOverDx));
   study
       ->add_option("--regularisation", o->request.eta_max_Pa_s,
                    "regularisation caps eta_max, Pa s (default: docs/scenes.md)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   study
       ->add_option("--solver-tolerance", o->request.implicit_tolerance,
                    "implicit viscous solve tolerances, in g (default 1e-3)")
       ->delimiter(',')
-      ->check(CLI::Range(sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g));
+      ->check(in_range(sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g));
   study->add_option("--closure", o->closures, "turbulence closures to compare: on, off, auto")
       ->delimiter(',');
   CLI::Option* duration =
       study->add_option("--duration", o->duration_s, "simulated time of every run, s")
-          ->check(CLI::PositiveNumber);
-  study->add_option("--threads", o->request.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+          ->check(positive());
+  study->add_option("--threads", o->request.threads, "OpenMP threads")->check(positive());
   study->add_flag("--yes", o->request.confirmed,
                   "run rungs estimated at more than 6 h or 10 GB of output");
   study->add_option("--out", o->out_dir, "study directory, one run directory per rung inside")

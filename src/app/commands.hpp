@@ -8,6 +8,8 @@
 #include <fmt/ostream.h>
 #include <CLI/CLI.hpp>
 
+#include "option_checks.hpp"
+
 #include "run.hpp"
 
 namespace pierflow::app {

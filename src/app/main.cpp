@@ -124,10 +124,10 @@ int main(int argc, char** argv) {
           ->check(CLI::IsMember({"quick", "standard", "fine", "paper"}));
   CLI::Option* dx_option =
       run->add_option("--dx", dx_m, "particle spacing, m; overrides the preset")
-          ->check(CLI::PositiveNumber);
+          ->check(app::positive());
   CLI::Option* duration_option =
       run->add_option("--duration", duration_s, "simulated time, s; overrides the site's")
-          ->check(CLI::PositiveNumber);
+          ->check(app::positive());
   CLI::Option* closure_option =
       run->add_option("--closure", closure,
                       "turbulence closure: auto, on or off; overrides the site's")
@@ -135,11 +135,11 @@ int main(int argc, char** argv) {
   CLI::Option* alpha_option =
       run->add_option("--artificial-viscosity", alpha,
                       "Monaghan alpha in [0, 1], 0 = off; overrides the site's")
-          ->check(CLI::Range(0.0, 1.0));
+          ->check(app::in_range(0.0, 1.0));
   CLI::Option* eta_max_option =
       run->add_option("--regularisation", eta_max,
                       "regularisation cap eta_max, Pa s (default: docs/scenes.md)")
-          ->check(CLI::PositiveNumber);
+          ->check(app::positive());
   CLI::Option* viscous_option =
       run->add_option("--viscous-step", viscous_step,
                       "explicit or implicit viscous step (default: docs/scenes.md)")
@@ -147,11 +147,13 @@ int main(int argc, char** argv) {
   CLI::Option* tolerance_option =
       run->add_option("--solver-tolerance", tolerance,
                       "implicit viscous solve: momentum residual, in g (default 1e-3)")
-          ->check(CLI::Range(sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g));
+          ->check(app::in_range(sph::kMinImplicitTolerance_g, sph::kMaxImplicitTolerance_g));
   run->add_option("--threads", request.threads, "OpenMP threads (default: OpenMP's choice)")
-      ->check(CLI::PositiveNumber);
+      ->check(app::positive());
   CLI::Option* out_option =
-      run->add_option("--out", out_dir, "run directory (default: runs/<site>-<preset>)");
+      run->add_option("--out", out_dir,
+                      "run directory (default: runs/<site name>-<preset>, or "
+                      "runs/<site name>-dx<dx> for a spacing given by --dx or the site file)");
   CLI::Option* force_option =
       run->add_flag("--force", request.force,
                     "replace a completed run in the run directory (refused without it)");

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "option_checks.hpp"
+
 namespace pierflow::app {
 
 struct Subcommand {

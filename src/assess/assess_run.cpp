@@ -10,6 +10,7 @@
 #include "pierflow/assess/empirical.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/report/vtu_read.hpp"
+#include "pierflow/report/quantity.hpp"
 
 namespace pierflow::assess {
 namespace {
@@ -451,21 +452,22 @@ DesignLoads design_loads(const PierAssessment& p, const RunRecord& run, const Se
       g.empirical_name = lowest->name;
       g.why = p.loads.peak_N <= hi ? fmt::format(
                                          "the simulated peak lies within the empirical estimates "
-                                         "({:.3g} to {:.3g} N), which bracket it",
-                                         lowest->estimate_N, hi)
+                                         "({}), which bracket it",
+                                         report::format_force_range(lowest->estimate_N, hi))
                                    : fmt::format(
                                          "the simulated peak lies above every empirical estimate "
-                                         "({:.3g} to {:.3g} N)",
-                                         lowest->estimate_N, hi);
+                                         "({})",
+                                         report::format_force_range(lowest->estimate_N, hi));
     } else {
       g.governs = "empirical";
       g.empirical_N = lowest->estimate_N;
       g.empirical_name = lowest->name;
       g.why = fmt::format(
-          "the simulated peak {:.3g} N lies below every empirical estimate ({:.3g} to {:.3g} N), "
-          "so none confirms it: the lowest, {}, governs until a finer run confirms the "
-          "simulated figure (pierflow study)",
-          p.loads.peak_N, lowest->estimate_N, hi, lowest->name);
+          "the simulated peak {} lies below every empirical estimate ({}), so none confirms "
+          "it: the lowest, {}, governs until a finer run confirms the simulated figure "
+          "(pierflow study)",
+          report::format_force(p.loads.peak_N), report::format_force_range(lowest->estimate_N, hi),
+          lowest->name);
     }
     g.characteristic_N = g.governs == "simulated" ? *g.simulated_N : *g.empirical_N;
     if (g.governs == "simulated") g.unresolved = width_note;
@@ -486,14 +488,14 @@ DesignLoads design_loads(const PierAssessment& p, const RunRecord& run, const Se
       g.governs = "simulated";
       g.why = fmt::format(
           "the settled simulated static load is at least the hydrostatic load "
-          "on the final deposit ({:.3g} N)",
-          *g.empirical_N);
+          "on the final deposit ({})",
+          report::format_force(*g.empirical_N));
     } else {
       g.governs = "empirical";
       g.why = fmt::format(
-          "the settled simulated static load {:.3g} N lies below the hydrostatic load on the "
-          "final deposit ({:.3g} N, k = {:g}), which governs",
-          *g.simulated_N, *g.empirical_N, s.static_k);
+          "the settled simulated static load {} lies below the hydrostatic load on the "
+          "final deposit ({}, k = {:g}), which governs",
+          report::format_force(*g.simulated_N), report::format_force(*g.empirical_N), s.static_k);
     }
     g.characteristic_N = g.governs == "simulated" ? *g.simulated_N : *g.empirical_N;
     if (g.governs == "simulated") g.unresolved = width_note;

@@ -1,4 +1,5 @@
 #include "pierflow/assess/loads.hpp"
+#include "pierflow/report/quantity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,9 +53,9 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
   if (!(L.peak_N >= reach_N)) {
     L.amplification_note = "the flow did not reach the pier";
     L.not_settled_reasons.push_back(
-        fmt::format("the flow did not reach the pier: the filtered force rose to {:.3g} N only, "
-                    "below the {:.3g} N that counts as reaching it",
-                    L.peak_N, reach_N));
+        fmt::format("the flow did not reach the pier: the filtered force rose to {} only, "
+                    "below the {} that counts as reaching it",
+                    report::format_force(L.peak_N), report::format_force(reach_N)));
     return L;
   }
   L.reached = true;
@@ -107,9 +108,10 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
   if (!zero_load &&
       (L.window_max_N > L.window_mean_N + band || L.window_min_N < L.window_mean_N - band)) {
     L.not_settled_reasons.push_back(fmt::format(
-        "the filtered force still varies over the final {:.3g} s: {:.4g} to {:.4g} N about a "
-        "mean of {:.4g} N (allowed +-{:g} %)",
-        window, L.window_min_N, L.window_max_N, L.window_mean_N, 100.0 * c.band_fraction));
+        "the filtered force still varies over the final {:.3g} s: {} about a mean of {} "
+        "(allowed +-{:g} %)",
+        window, report::format_force_range(L.window_min_N, L.window_max_N, 4),
+        report::format_force(L.window_mean_N, 4), 100.0 * c.band_fraction));
   }
   const double rest_velocity = c.rest_velocity_fraction * L.approach_velocity_m_s;
   if (!zero_load && vcount && L.window_velocity_m_s > rest_velocity) {
@@ -151,8 +153,8 @@ LoadFigures assess_loads(std::span<const double> t_s, std::span<const double> fx
         100.0 * c.zero_fraction_of_peak);
     if (L.window_max_N > zero_bound) {
       L.amplification_note += fmt::format(
-          "; debris still passing strikes it in the final {:.3g} s (up to {:.4g} N filtered)",
-          window, L.window_max_N);
+          "; debris still passing strikes it in the final {:.3g} s (up to {} filtered)",
+          window, report::format_force(L.window_max_N, 4));
     }
   } else {
     L.amplification = L.peak_N / *L.static_N;

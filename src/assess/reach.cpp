@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "pierflow/assess/empirical.hpp"
+#include "pierflow/report/quantity.hpp"
 
 namespace pierflow::assess {
 
@@ -97,10 +98,11 @@ Reach judge_reach(const ReachInputs& in) {
   r.why = in.contact
               ? fmt::format(
                     "the flow did not reach the pier by the end of the run (t = {:.3g} s): its "
-                    "filtered load on the impact face rose to {:.3g} N only, below the {:.3g} N "
-                    "that counts as reaching it (half the face load of a still layer one "
-                    "particle spacing deep)",
-                    in.end_s, in.largest_load_N, in.threshold_N)
+                    "filtered load on the impact face rose to {} only, below the {} that "
+                    "counts as reaching it (half the face load of a still layer one particle "
+                    "spacing deep)",
+                    in.end_s, report::format_force(in.largest_load_N),
+                    report::format_force(in.threshold_N))
               : fmt::format(
                     "the flow did not reach the pier by the end of the run (t = {:.3g} s): no "
                     "fluid came within the kernel support of its particles",

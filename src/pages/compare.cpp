@@ -6,6 +6,7 @@
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/svg.hpp"
 #include "pierflow/version.hpp"
+#include "pierflow/report/quantity.hpp"
 #include "summary_rows.hpp"
 
 namespace pierflow::pages {
@@ -18,7 +19,36 @@ constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
 const char* colour(std::size_t k) {
   return kColours[k % std::size(kColours)];
 }
+
+// `text` as one Markdown table cell: `|` escaped, line breaks as <br>.
+std::string markdown_cell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') {
+      out += "\\|";
+    } else if (c == '\n') {
+      out += "<br>";
+    } else if (c != '\r') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// `text` as HTML: escaped, line breaks as <br>.
+std::string html_lines(std::string_view text) {
+  std::string out = escape_xml(text);
+  for (std::size_t at = out.find('\n'); at != std::string::npos; at = out.find('\n', at)) {
+    out.replace(at, 1, "<br>");
+  }
+  return out;
+}
 }  // namespace
+
+std::string batch_site_label(const BatchEntry& entry) {
+  return entry.site_name.empty() ? entry.site_file
+                                 : fmt::format("{} ({})", entry.site_file, entry.site_name);
+}
 
 void write_comparison(const std::vector<const assess::Assessment*>& runs,
                       const std::vector<std::string>& names, const fs::path& out_dir) {
@@ -26,7 +56,6 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
   report::SvgLinePlot force;
   force.title = "Filtered streamwise force on the impact face, runs overlaid";
   force.x_label = "time t (s)";
-  force.y_label = "streamwise force (N)";
   report::SvgLinePlot length, width;
   length.title = "Vacuum-zone length";
   width.title = "Vacuum-zone width";
@@ -53,6 +82,7 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
     length.series.push_back({names[k], t, l, colour(k), 1.8, false});
     width.series.push_back({names[k], t, w, colour(k), 1.8, false});
   }
+  force.y_label = fmt::format("streamwise force ({})", report::express_y_in(force, "N"));
   const std::string force_svg = report::render_line_plot(force);
   const std::string length_svg = report::render_line_plot(length);
   const std::string width_svg = report::render_line_plot(width);
@@ -147,7 +177,7 @@ void write_batch_index(const std::vector<BatchEntry>& entries, const std::string
       "risk</th><th>report</th></tr>\n",
       shard.empty() ? "" : " (shard " + escape_xml(shard) + ")");
   for (const BatchEntry& e : entries) {
-    const std::string site = e.site_name.empty() ? e.site_file : e.site_name;
+    const std::string site = batch_site_label(e);
     const std::string link = (e.run_dir / "report.html").generic_string();
     const bool has_report = !e.verdict.empty();
     const bool assessed = has_report && e.verdict != "not assessed";
@@ -165,15 +195,15 @@ void write_batch_index(const std::vector<BatchEntry>& entries, const std::string
       return N && assessed ? format_force(N) : (assessed ? "not settled" : "-");
     };
     const std::string moment =
-        e.moment_peak_N_m && assessed ? fmt::format("{:.3g} N m", *e.moment_peak_N_m) : "-";
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", site, status,
-                      verdict, force(e.peak_N), static_text(e.static_N), force(e.net_peak_N),
+        e.moment_peak_N_m && assessed ? report::format_moment(*e.moment_peak_N_m) : "-";
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      markdown_cell(site), markdown_cell(status), markdown_cell(verdict), force(e.peak_N), static_text(e.static_N), force(e.net_peak_N),
                       static_text(e.net_static_N), moment, e.blockage.empty() ? "-" : e.blockage,
                       has_report ? "[report](" + link + ")" : "-");
     html += fmt::format(
         "<tr><td>{}</td><td>{}</td><td{}>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
-        escape_xml(site), escape_xml(status), verdict_class, escape_xml(verdict), force(e.peak_N),
+        escape_xml(site), html_lines(status), verdict_class, escape_xml(verdict), force(e.peak_N),
         escape_xml(static_text(e.static_N)), force(e.net_peak_N),
         escape_xml(static_text(e.net_static_N)), moment,
         escape_xml(e.blockage.empty() ? "-" : e.blockage),

@@ -28,7 +28,6 @@ std::string profile_plot(const assess::Assessment& a) {
   for (double z : f.layout.band_edges_z_m) edges.push_back(z - f.layout.base_point_m[2]);
   report::SvgLinePlot plot;
   plot.title = fmt::format("Pressure on the impact face of {} by height (filtered)", p.pier.label);
-  plot.x_label = "streamwise pressure on the projected face (Pa)";
   plot.y_label = "height above the pier base (m)";
   report::SvgSeries peak{
       fmt::format("face peak, t = {:.3g} s", p.loads.peak_time_s), {}, {}, "#d62728", 2.0, false};
@@ -49,6 +48,8 @@ std::string profile_plot(const assess::Assessment& a) {
                            true});
   }
   plot.vertical.push_back({0.0, "", "#999999"});
+  plot.x_label = fmt::format("streamwise pressure on the projected face ({})",
+                             report::express_x_in(plot, "Pa"));
   return report::render_line_plot(plot);
 }
 
@@ -65,7 +66,6 @@ RunFigures run_figures(const assess::Assessment& a) {
                              face ? "impact face and whole pier (net)" : "whole pier (net)",
                              a.run.site_name);
     plot.x_label = "time t (s)";
-    plot.y_label = "streamwise force (N)";
     const std::string what = face ? "face" : "net";
     plot.series.push_back({what + ", raw (1000 Hz)", p.t_s, p.force_N, "#9ecae1", 1.0, false});
     plot.series.push_back({fmt::format("{}, filtered ({:g} Hz)", what, a.settings.filter.cutoff_Hz),
@@ -84,6 +84,7 @@ RunFigures run_figures(const assess::Assessment& a) {
     } else if (L.reached) {
       plot.vertical.push_back({L.window_start_s, "final window: not settled", "#ff7f0e"});
     }
+    plot.y_label = fmt::format("streamwise force ({})", report::express_y_in(plot, "N"));
     f.force = report::render_line_plot(plot);
   }
   if (p.pier_loads.available) f.profile = profile_plot(a);

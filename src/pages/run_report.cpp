@@ -5,6 +5,7 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/svg.hpp"
+#include "pierflow/report/quantity.hpp"
 #include "summary_rows.hpp"
 
 namespace pierflow::pages {
@@ -141,9 +142,9 @@ std::string design_html(const assess::PierAssessment& p) {
     h += fmt::format(
         "<tr><td>peak overturning moment</td><td>{}</td><td>-</td><td>simulated</td><td>{}</td>"
         "<td>{:g}</td><td><b>{}</b></td></tr>\n",
-        detail::optional_number(d.moment_characteristic_N_m, "N m"),
-        detail::optional_number(d.moment_characteristic_N_m, "N m"), d.dynamic_factor,
-        detail::optional_number(d.moment_design_N_m, "N m"));
+        format_moment(d.moment_characteristic_N_m),
+        format_moment(d.moment_characteristic_N_m), d.dynamic_factor,
+        format_moment(d.moment_design_N_m));
   }
   return h + "</table>\n";
 }
@@ -176,7 +177,7 @@ std::string pier_headline(const assess::PierAssessment& p) {
   const assess::PierLoadFigures& f = p.pier_loads;
   if (!f.available) return "-";
   return fmt::format("{}, {}", format_force(f.shear_peak_N),
-                     detail::number(f.moment_peak_N_m, "N m"));
+                     format_moment(f.moment_peak_N_m));
 }
 
 std::string pier_detail(const assess::PierAssessment& p) {
@@ -189,7 +190,7 @@ std::string pier_detail(const assess::PierAssessment& p) {
       detail::optional_number(f.face_peak_height_m, "m"));
   if (f.shear_static_N) {
     text += fmt::format("; static base shear {}, moment {}", format_force(f.shear_static_N),
-                        detail::optional_number(f.moment_static_N_m, "N m"));
+                        format_moment(f.moment_static_N_m));
     if (f.static_height_m) text += ", resultant " + detail::number(*f.static_height_m, "m");
   }
   if (f.face_static_height_m) {
@@ -373,11 +374,12 @@ std::string settle_test_text(const assess::Assessment& a) {
   const assess::SettleCriteria& c = a.settings.settle;
   return fmt::format(
       "final window of clamp({:g} x record, {:g} s, {:g} s) = {:.3g}-{:.3g} s; "
-      "filtered force within +-{:g} % of its window mean ({:.4g} N, range "
-      "{:.4g}-{:.4g} N); mean impact velocity in the window at most {:g} % of "
+      "filtered force within +-{:g} % of its window mean ({}, range "
+      "{}); mean impact velocity in the window at most {:g} % of "
       "the approach velocity",
       c.window_fraction, c.min_window_s, c.max_window_s, L.window_start_s, L.window_end_s,
-      100 * c.band_fraction, L.window_mean_N, L.window_min_N, L.window_max_N,
+      100 * c.band_fraction, report::format_force(L.window_mean_N, 4),
+      report::format_force_range(L.window_min_N, L.window_max_N, 4),
       100 * c.rest_velocity_fraction);
 }
 
@@ -512,7 +514,7 @@ std::string all_piers_html(const assess::Assessment& a) {
         "tr>\n",
         q.pier.label, format_force(q.loads.peak_N), format_force(q.loads.static_N),
         format_force(q.net_loads.peak_N), format_force(q.net_loads.static_N),
-        q.pier_loads.available ? detail::number(q.pier_loads.moment_peak_N_m, "N m") : "-",
+        q.pier_loads.available ? format_moment(q.pier_loads.moment_peak_N_m) : "-",
         q.risk.blockage);
   }
   return h + "</table>\n";

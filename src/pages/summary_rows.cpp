@@ -9,13 +9,18 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/site/site.hpp"
 #include "pierflow/version.hpp"
+#include "pierflow/report/quantity.hpp"
 
 namespace pierflow::pages {
 
 std::string format_force(std::optional<double> N) {
   if (!N || !std::isfinite(*N)) return "-";
-  if (std::abs(*N) >= 1000.0) return fmt::format("{:.3g} kN", *N / 1000.0);
-  return fmt::format("{:.3g} N", *N);
+  return report::format_force(*N);
+}
+
+std::string format_moment(std::optional<double> N_m) {
+  if (!N_m || !std::isfinite(*N_m)) return "-";
+  return report::format_moment(*N_m);
 }
 
 std::string settle_margin_text(const assess::LoadFigures& L) {
@@ -236,8 +241,8 @@ std::vector<Row> design_rows(const assess::PierAssessment& p) {
                                 format_force(d.shear_design_N), d.dynamic_factor)});
     rows.push_back({"peak overturning moment (simulated)",
                     fmt::format("characteristic {}; design {} (x {:g})",
-                                optional_number(d.moment_characteristic_N_m, "N m"),
-                                optional_number(d.moment_design_N_m, "N m"), d.dynamic_factor)});
+                                format_moment(d.moment_characteristic_N_m),
+                                format_moment(d.moment_design_N_m), d.dynamic_factor)});
   }
   return rows;
 }
@@ -287,8 +292,8 @@ std::vector<Row> key_rows(const assess::Assessment& a) {
                                 f.shear_peak_time_s, format_force(f.shear_static_N))});
     rows.push_back(
         {"overturning moment about the base: peak / static",
-         fmt::format("{} at t = {:.3g} s / {}", number(f.moment_peak_N_m, "N m"),
-                     f.moment_peak_time_s, optional_number(f.moment_static_N_m, "N m"))});
+         fmt::format("{} at t = {:.3g} s / {}", format_moment(f.moment_peak_N_m),
+                     f.moment_peak_time_s, format_moment(f.moment_static_N_m))});
     rows.push_back({"resultant height above the base: impact face at its peak / static",
                     fmt::format("{} / {} (hydrostatic h_d / 3: {})",
                                 optional_number(f.face_peak_height_m, "m"),

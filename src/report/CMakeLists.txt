@@ -7,6 +7,7 @@ add_library(pierflow_report STATIC
   csv.cpp
   grid.cpp
   json.cpp
+  quantity.cpp
   svg.cpp
   text_table.cpp
   vtu.cpp

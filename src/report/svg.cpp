@@ -1,11 +1,15 @@
 #include "pierflow/report/svg.hpp"
 
+#include "pierflow/report/quantity.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
+
+#include "pierflow/report/quantity.hpp"
 
 namespace pierflow::report {
 namespace {
@@ -46,11 +50,40 @@ Range nice_range(Range r, double& step) {
   return r;
 }
 
+// A tick label: fixed-point with as many decimals as the step needs; outside [1e-3, 1e5) in
+// engineering notation (an exponent that is a multiple of 3, as in 250e3).
 std::string tick_text(double v, double step) {
   if (std::abs(v) < 1e-12 * step) v = 0.0;
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  if (std::abs(v) >= 1e5 || (v != 0.0 && std::abs(v) < 1e-3)) return fmt::format("{:.3g}", v);
+  if (std::abs(v) >= 1e5 || (v != 0.0 && std::abs(v) < 1e-3)) {
+    const int exponent = 3 * static_cast<int>(std::floor(std::log10(std::abs(v)) / 3.0));
+    return fmt::format("{:.3g}e{}", v / std::pow(10.0, exponent), exponent);
+  }
   return fmt::format("{:.{}f}", v, decimals);
+}
+
+// The width of `text` at the plots' 12 px sans-serif, estimated (no font metrics in a string).
+double text_width_px(std::string_view text) {
+  return 6.8 * static_cast<double>(text.size());
+}
+
+// Where a label beside the point x goes: to its right, or to its left (anchored at its end)
+// when it would run past `right_edge`.
+struct LabelPlace {
+  double x;
+  const char* anchor;
+};
+LabelPlace beside(double x, std::string_view text, double gap, double right_edge) {
+  if (x + gap + text_width_px(text) <= right_edge) return {x + gap, "start"};
+  return {x - gap, "end"};
+}
+
+// The largest finite magnitude of the values.
+double largest_magnitude(const std::vector<double>& values, double so_far) {
+  for (double v : values) {
+    if (std::isfinite(v)) so_far = std::max(so_far, std::abs(v));
+  }
+  return so_far;
 }
 
 constexpr std::array<const char*, 6> kPalette = {"#1f77b4", "#ff7f0e", "#2ca02c",
@@ -99,9 +132,16 @@ std::string escape_xml(std::string_view text) {
 }
 
 std::string render_line_plot(const SvgLinePlot& plot) {
-  const double W = plot.width_px, H = plot.height_px;
   const double left = 70, right = 20, top = 34, bottom = 52;
-  const double pw = W - left - right, ph = H - top - bottom;
+  const double W = plot.width_px, pw = W - left - right, ph = plot.height_px - top - bottom;
+  // The legend goes under the plot, in columns as wide as its longest entry, so that it covers
+  // neither the curves nor their labels.
+  double entry_px = 0.0;
+  for (const SvgSeries& s : plot.series) entry_px = std::max(entry_px, 34 + text_width_px(s.label));
+  const std::size_t columns =
+      std::max<std::size_t>(1, static_cast<std::size_t>((W - left) / std::max(entry_px, 1.0)));
+  const std::size_t legend_rows = (plot.series.size() + columns - 1) / columns;
+  const double H = plot.height_px + 16.0 * static_cast<double>(legend_rows);
   Range xr, yr;
   for (const SvgSeries& s : plot.series) {
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -149,7 +189,7 @@ std::string render_line_plot(const SvgLinePlot& plot) {
       "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n", left,
       top, pw, ph);
   out += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-                     left + pw / 2, H - 12, escape_xml(plot.x_label));
+                     left + pw / 2, top + ph + bottom - 12, escape_xml(plot.x_label));
   out += fmt::format(
       "<text transform=\"translate(16 {:.1f}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
       top + ph / 2, escape_xml(plot.y_label));
@@ -211,13 +251,14 @@ std::string render_line_plot(const SvgLinePlot& plot) {
           "stroke-linejoin=\"round\"/>\n",
           path.substr(1), colour, s.line_width, s.dashed ? " stroke-dasharray=\"6 4\"" : "");
     }
-    // Legend entry.
-    const double ly = top + 14 + 16.0 * static_cast<double>(k);
+    // Legend entry, under the axis label.
+    const double lx = left + entry_px * static_cast<double>(k % columns);
+    const double ly = top + ph + bottom + 16.0 * static_cast<double>(k / columns) - 2;
     out += fmt::format(
-        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
-        "stroke-width=\"2\"{4}/><text x=\"{5}\" y=\"{6:.1f}\">{7}</text>\n",
-        left + pw - 190, ly, left + pw - 166, colour, s.dashed ? " stroke-dasharray=\"6 4\"" : "",
-        left + pw - 160, ly + 4, escape_xml(s.label));
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
+        "stroke-width=\"2\"{4}/><text x=\"{5:.1f}\" y=\"{6:.1f}\">{7}</text>\n",
+        lx, ly, lx + 24, colour, s.dashed ? " stroke-dasharray=\"6 4\"" : "", lx + 30, ly + 4,
+        escape_xml(s.label));
   }
   for (const SvgRule& r : plot.horizontal) {
     out += fmt::format(
@@ -226,19 +267,51 @@ std::string render_line_plot(const SvgLinePlot& plot) {
         left, Y(r.value), left + pw, r.colour, left + 6, Y(r.value) - 4, escape_xml(r.label));
   }
   for (const SvgRule& r : plot.vertical) {
+    const LabelPlace at = beside(X(r.value), r.label, 4, left + pw);
     out += fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"{3}\" "
-        "stroke-dasharray=\"4 3\"/><text x=\"{4:.1f}\" y=\"{5}\" fill=\"{3}\">{6}</text>\n",
-        X(r.value), top, top + ph, r.colour, X(r.value) + 4, top + ph - 6, escape_xml(r.label));
+        "stroke-dasharray=\"4 3\"/><text x=\"{4:.1f}\" y=\"{5}\" fill=\"{3}\" "
+        "text-anchor=\"{6}\">{7}</text>\n",
+        X(r.value), top, top + ph, r.colour, at.x, top + ph - 6, at.anchor, escape_xml(r.label));
   }
   for (const SvgMarker& m : plot.markers) {
+    const LabelPlace at = beside(X(m.x), m.label, 7, left + pw);
     out += fmt::format(
         "<circle cx=\"{0:.1f}\" cy=\"{1:.1f}\" r=\"4\" fill=\"{2}\"/><text x=\"{3:.1f}\" "
-        "y=\"{4:.1f}\" fill=\"{2}\">{5}</text>\n",
-        X(m.x), Y(m.y), m.colour, X(m.x) + 7, Y(m.y) - 6, escape_xml(m.label));
+        "y=\"{4:.1f}\" fill=\"{2}\" text-anchor=\"{5}\">{6}</text>\n",
+        X(m.x), Y(m.y), m.colour, at.x, std::max(Y(m.y) - 6, top + 12), at.anchor,
+        escape_xml(m.label));
   }
   out += "</svg>\n";
   return out;
+}
+
+std::string express_y_in(SvgLinePlot& plot, std::string_view unit) {
+  double largest = 0.0;
+  for (const SvgSeries& s : plot.series) largest = largest_magnitude(s.y, largest);
+  for (const SvgMarker& m : plot.markers) largest = largest_magnitude({m.y}, largest);
+  for (const SvgRule& r : plot.horizontal) largest = largest_magnitude({r.value}, largest);
+  const UnitScale u = unit_scale(largest, unit);
+  for (SvgSeries& s : plot.series) {
+    for (double& y : s.y) y /= u.per_unit;
+  }
+  for (SvgMarker& m : plot.markers) m.y /= u.per_unit;
+  for (SvgRule& r : plot.horizontal) r.value /= u.per_unit;
+  return u.name;
+}
+
+std::string express_x_in(SvgLinePlot& plot, std::string_view unit) {
+  double largest = 0.0;
+  for (const SvgSeries& s : plot.series) largest = largest_magnitude(s.x, largest);
+  for (const SvgMarker& m : plot.markers) largest = largest_magnitude({m.x}, largest);
+  for (const SvgRule& r : plot.vertical) largest = largest_magnitude({r.value}, largest);
+  const UnitScale u = unit_scale(largest, unit);
+  for (SvgSeries& s : plot.series) {
+    for (double& x : s.x) x /= u.per_unit;
+  }
+  for (SvgMarker& m : plot.markers) m.x /= u.per_unit;
+  for (SvgRule& r : plot.vertical) r.value /= u.per_unit;
+  return u.name;
 }
 
 std::string render_colour_map(const SvgColourMap& map) {

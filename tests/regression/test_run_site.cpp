@@ -445,3 +445,33 @@ TEST(Program, BadOptionIsBadInput) {
   EXPECT_EQ(run_program("run '" + kSite.string() + "' --dx -1", scratch), 2);
   EXPECT_EQ(scratch.entries(), (std::vector<std::string>{"stderr.txt", "stdout.txt"}));
 }
+
+// A value out of its range is named with the value given and the range in plain figures.
+TEST(Program, OptionOutOfRangeSaysWhatIsAccepted) {
+  report::test::ScratchDir scratch;
+  const auto stderr_of = [&](const std::string& command, const std::string& options) {
+    EXPECT_EQ(run_program(command + " '" + kSite.string() + "' " + options, scratch), 2)
+        << command << " " << options;
+    return report::read_file(scratch / "stderr.txt");
+  };
+  std::string err = stderr_of("run", "--dx -1");
+  EXPECT_NE(err.find("--dx: must be greater than 0 (got -1)"), std::string::npos) << err;
+  EXPECT_EQ(err.find("17976931348623157"), std::string::npos) << err;
+  err = stderr_of("run", "--threads 0");
+  EXPECT_NE(err.find("--threads: must be greater than 0 (got 0)"), std::string::npos) << err;
+  err = stderr_of("run", "--artificial-viscosity 2");
+  EXPECT_NE(err.find("must be in [0, 1] (got 2)"), std::string::npos) << err;
+  err = stderr_of("plan", "--duration abc");
+  EXPECT_NE(err.find("--duration: not a number: 'abc'"), std::string::npos) << err;
+  err = stderr_of("study", "--dx 0.1,0 --out study");
+  EXPECT_NE(err.find("must be greater than 0 (got 0)"), std::string::npos) << err;
+}
+
+// --help names the default run directory of a preset and of an explicit spacing.
+TEST(Program, HelpNamesTheDefaultRunDirectory) {
+  report::test::ScratchDir scratch;
+  ASSERT_EQ(run_program("run --help", scratch), 0);
+  const std::string text = report::read_file(scratch / "stdout.txt");
+  EXPECT_NE(text.find("runs/<site name>-<preset>"), std::string::npos) << text;
+  EXPECT_NE(text.find("runs/<site name>-dx<dx>"), std::string::npos) << text;
+}

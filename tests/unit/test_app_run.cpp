@@ -386,13 +386,32 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   std::string text = out.str();
   EXPECT_NE(text.find("== tiny-tank (" + (dir / "tiny.yaml").string() + ") -> "), std::string::npos)
       << text;
-  EXPECT_NE(text.find("\n   tiny-tank: complete, verdict "), std::string::npos) << text;
+  const std::string tiny = (dir / "tiny.yaml").string() + " (tiny-tank)";
+  EXPECT_NE(text.find("\n   " + tiny + ": complete, verdict "), std::string::npos) << text;
   EXPECT_NE(text.find(", peak load "), std::string::npos) << text;
   EXPECT_NE(text.find(" N on the impact face, blockage "), std::string::npos) << text;
   EXPECT_NE(text.find("\n   " + (dir / "broken.yaml").string() +
                       ": failed (exit code 2): bad site file\n"),
             std::string::npos)
       << text;
+  // The index names both rows the same way, and the broken site's error (several lines: the
+  // diagnostics) stays in its row: every table line has the table's ten cells.
+  const std::string index = report::read_file(dir / "out" / "index.md");
+  EXPECT_NE(index.find("\n| " + tiny + " | complete |"), std::string::npos) << index;
+  EXPECT_NE(index.find("\n| " + (dir / "broken.yaml").string() + " | failed: bad site file<br>" +
+                       (dir / "broken.yaml").string() + ":"),
+            std::string::npos)
+      << index;
+  std::istringstream lines(index);
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] != '|') continue;
+    int bars = 0;
+    for (std::size_t i = 0; i < line.size(); ++i) bars += line[i] == '|' && (i == 0 || line[i - 1] != '\\');
+    EXPECT_EQ(bars, 11) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);  // header, rule, two sites
   // A flow that has not reached the pier by the end: not assessed, and why.
   request.sites = {dir / "tiny.yaml"};
   request.out_dir = dir / "short";
@@ -400,7 +419,8 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   out.str("");
   EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitNotAssessed);
   text = out.str();
-  EXPECT_NE(text.find("\n   tiny-tank: not assessed (exit code 4): "), std::string::npos) << text;
+  EXPECT_NE(text.find("\n   " + tiny + ": not assessed (exit code 4): "), std::string::npos)
+      << text;
 }
 
 TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {

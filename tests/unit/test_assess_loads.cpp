@@ -121,6 +121,19 @@ TEST(Loads, ANeverSettlingRecordHasNoStaticLoad) {
   EXPECT_NE(L.not_settled_reasons[0].find("still varies"), std::string::npos);
 }
 
+// A field pier's loads are read in kN: the reason names them so, never as 3.637e+04 N.
+TEST(Loads, AFieldScaleRecordIsDescribedInKilonewtons) {
+  Series s = impact(10.0, 1.0, 1.2, 4.0e5, 6.0e4, 0.0);
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    if (s.t[i] > 1.0) s.f[i] += 2.4e4 * std::sin(2 * std::numbers::pi * 0.7 * s.t[i]);
+  }
+  const LoadFigures L = run(s);
+  ASSERT_FALSE(L.not_settled_reasons.empty());
+  const std::string& why = L.not_settled_reasons[0];
+  EXPECT_NE(why.find(" kN about a mean of "), std::string::npos) << why;
+  EXPECT_EQ(why.find("e+0"), std::string::npos) << why;
+}
+
 TEST(Loads, ADepositStillMovingIsNotSettled) {
   // The force is steady but the debris at the pier still moves at 10 % of the approach speed.
   const Series s = impact(10.0, 1.0, 1.2, 100.0, 20.0, 0.2);

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "pierflow/report/quantity.hpp"
 #include "pierflow/report/svg.hpp"
 #include "pierflow/report/vtu.hpp"
 #include "pierflow/report/vtu_read.hpp"
@@ -34,6 +36,66 @@ TEST(Svg, LinePlotIsSelfContainedAndEscapesText) {
   // Thinned to about two points per half pixel column, the spike kept.
   EXPECT_LT(svg.size(), 60000u);
   EXPECT_NE(svg.find("peak"), std::string::npos);
+}
+
+TEST(Quantity, ForcesMomentsAndPressuresReadInTheirEngineeringUnit) {
+  EXPECT_EQ(format_force(12.5), "12.5 N");
+  EXPECT_EQ(format_force(36370.0), "36.4 kN");
+  EXPECT_EQ(format_force(999.96), "1 kN");  // rounds to 1000 N: read in kN
+  EXPECT_EQ(format_force(-2.5e6), "-2.5 MN");
+  EXPECT_EQ(format_force_range(36370.0, 85570.0, 4), "36.37 to 85.57 kN");
+  EXPECT_EQ(format_force_range(500.0, 1500.0), "0.5 to 1.5 kN");
+  EXPECT_EQ(format_moment(2.5e4), "25 kN m");
+  EXPECT_EQ(unit_scale(3e5, "Pa").name, "kPa");
+  EXPECT_EQ(unit_scale(3e5, "Pa").per_unit, 1e3);
+}
+
+// The force axis is in the unit of the headline: values in kN with plain tick labels.
+TEST(Svg, ForceAxisInKilonewtons) {
+  SvgLinePlot p;
+  p.series.push_back({"force", {0.0, 1.0, 2.0}, {0.0, 3.0e5, 1.0e5}});
+  p.markers.push_back({1.0, 3.0e5, "peak"});
+  p.horizontal.push_back({1.0e5, "static"});
+  EXPECT_EQ(express_y_in(p, "N"), "kN");
+  EXPECT_DOUBLE_EQ(p.series[0].y[1], 300.0);
+  EXPECT_DOUBLE_EQ(p.markers[0].y, 300.0);
+  EXPECT_DOUBLE_EQ(p.horizontal[0].value, 100.0);
+  const std::string svg = render_line_plot(p);
+  EXPECT_NE(svg.find(">300</text>"), std::string::npos);
+  EXPECT_EQ(svg.find("e+"), std::string::npos);
+}
+
+// Values the axes cannot print in fixed point take an exponent that is a multiple of three.
+TEST(Svg, LargeTicksInEngineeringNotation) {
+  SvgLinePlot p;
+  p.series.push_back({"force", {0.0, 1.0}, {2.0e5, 3.0e5}});
+  const std::string svg = render_line_plot(p);
+  EXPECT_NE(svg.find(">260e3</text>"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find("e+"), std::string::npos);
+}
+
+// A label near the right edge is set to the left of its line, and the legend lies below the
+// plot area, clear of the curves and the labels on them.
+TEST(Svg, LabelsStayInsideAndTheLegendBelowThePlot) {
+  SvgLinePlot p;
+  p.series.push_back({"length", {0.0, 10.0}, {1.0, 0.0}});
+  p.series.push_back({"width", {0.0, 10.0}, {0.5, 0.0}});
+  p.vertical.push_back({9.9, "closes"});
+  p.markers.push_back({9.95, 1.0, "peak 1 m"});
+  const std::string svg = render_line_plot(p);
+  const auto attribute_before = [&](const std::string& text, const std::string& name) {
+    const std::size_t at = svg.find(">" + text + "</text>");
+    EXPECT_NE(at, std::string::npos) << text;
+    const std::size_t open = svg.rfind("<text", at);
+    const std::string tag = svg.substr(open, at - open);
+    const std::size_t from = tag.find(name + "=\"") + name.size() + 2;
+    return tag.substr(from, tag.find('"', from) - from);
+  };
+  EXPECT_EQ(attribute_before("closes", "text-anchor"), "end");
+  EXPECT_EQ(attribute_before("peak 1 m", "text-anchor"), "end");
+  const double plot_bottom = p.height_px - 52.0;  // the plot area's lower edge
+  EXPECT_GT(std::stod(attribute_before("length", "y")), plot_bottom);
+  EXPECT_GT(std::stod(attribute_before("width", "y")), plot_bottom);
 }
 
 TEST(Svg, EmptyPlotSaysNoData) {

@@ -162,6 +162,8 @@ const std::vector<Case> kCases = {
       "turn the pier with orientation_deg instead",
       "pier-shape-keys.yaml:13:5: piers[2].orientation_deg: `orientation_deg` does not apply to a "
       "cylinder pier (only to: rectangle, round-ended)"}},
+    {"pier-singular.yaml",
+     {"pier-singular.yaml:6:1: pier: unknown section `pier` (did you mean `piers`?)"}},
     {"piers-overlap.yaml",
      {"piers-overlap.yaml:7:60: piers[1]: footprint overlaps that of piers[0]"}},
     {"quoted-number.yaml",

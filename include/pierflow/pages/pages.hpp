@@ -55,12 +55,18 @@ struct BatchEntry {
   std::optional<double> moment_peak_N_m;           // overturning moment about the base
   std::string blockage;
 };
-// Writes <name>.html and <name>.md into `out_dir`, linking every run's report.
+// How the batch names a site, the same in every row whether it ran or not: the site file as
+// given, with the site's name when the file could be read ("sites/a.yaml (gully-a)").
+std::string batch_site_label(const BatchEntry& entry);
+// Writes <name>.html and <name>.md into `out_dir`, linking every run's report. A multi-line
+// error stays in its cell (line breaks, and `|` escaped in Markdown).
 void write_batch_index(const std::vector<BatchEntry>& entries, const std::string& shard,
                        const std::filesystem::path& out_dir, const std::string& name);
 
 // "1.23 kN" or "456 N"; "-" for no value.
 std::string format_force(std::optional<double> N);
+// A moment in N m, kN m or MN m by its magnitude; "-" when there is none.
+std::string format_moment(std::optional<double> N_m);
 
 // The verdict in one line: "fail: 1 of 3 checks fails (clearance of pier1); 2 not checked",
 // "pass: 3 checks pass; 2 not checked", "not assessed: <why>".

@@ -47,6 +47,12 @@ struct SvgLinePlot {
 // peaks survive. An empty plot (no finite point) shows its axes and "no data".
 std::string render_line_plot(const SvgLinePlot& plot);
 
+// Express the plot's y (or x) values, those of its markers and of its rules along that axis, in
+// the multiple of `unit` ("N", "Pa") their largest magnitude reads in (quantity.hpp); returns
+// the multiple's name ("kN") for the axis label.
+std::string express_y_in(SvgLinePlot& plot, std::string_view unit);
+std::string express_x_in(SvgLinePlot& plot, std::string_view unit);
+
 struct SvgOutline {  // closed polygon in data coordinates (e.g. a pier footprint)
   std::vector<double> x, y;
   std::string label;
