@@ -1,8 +1,10 @@
-// Unit-weight mapping of docs/material.md: the study's rows (Liang et al. 2021) reproduced exactly,
-// viscosity interpolated in log space and friction linearly in density between them, the end
-// segments continued beyond them.
+// The mappings of docs/material.md. By unit weight: the study's rows (Liang et al. 2021)
+// reproduced exactly, viscosity interpolated in log space and friction linearly in density
+// between them, the end segments continued beyond them. By concentration: the exponential
+// relations of O'Brien & Julien (1988) for the named sediment.
 #include "pierflow/material/material.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -118,6 +120,21 @@ std::optional<DebrisClass> parse_debris_class(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view to_string(RheologyMapping mapping) {
+  return kRheologyMappingNames[static_cast<std::size_t>(mapping)];
+}
+
+double concentration_of(double density_kg_m3, double solids_density_kg_m3) {
+  return (density_kg_m3 - kPoreFluidDensity_kg_m3) /
+         (solids_density_kg_m3 - kPoreFluidDensity_kg_m3);
+}
+
+std::string mapping_text(const ResolvedMaterial& material) {
+  if (material.mapping == RheologyMapping::study_table) return "the study's table by unit weight";
+  return fmt::format("O'Brien & Julien (1988), sediment {} at Cv = {:.3g}", material.sediment,
+                     material.concentration.value_or(0.0));
+}
+
 std::string_view to_string(ValueSource source) {
   return source == ValueSource::site ? "site" : "mapping";
 }
@@ -136,8 +153,34 @@ ResolvedMaterial resolve_material(const DebrisInput& input) {
     check_range("pore-pressure ratio", *input.pore_pressure_ratio, kPorePressureRatioRange, "");
 
   ResolvedMaterial m;
+  m.mapping = input.mapping;
   const double mapped_density = input.unit_weight_kN_m3 * 1000.0 / kGravity_m_s2;
-  const Mapped mapped = map_density(mapped_density);
+  const bool by_concentration = input.mapping == RheologyMapping::obrien_julien;
+  Mapped mapped = map_density(mapped_density);
+  double mapped_cohesion = kMappedCohesion_Pa;
+  if (by_concentration) {
+    if (input.sediment >= kSediments.size()) {
+      throw std::invalid_argument(fmt::format("no sediment number {}", input.sediment));
+    }
+    const Sediment& sediment = kSediments[input.sediment];
+    check_range("solids density", input.solids_density_kg_m3, kSolidsDensityRange_kg_m3,
+                "kg/m^3");
+    const double cv = input.concentration.value_or(
+        concentration_of(mapped_density, input.solids_density_kg_m3));
+    check_range("sediment concentration Cv", cv, kConcentrationRange, "");
+    m.sediment = sediment.name;
+    m.concentration = cv;
+    // The yield stress is the matrix's own (cohesive) strength, without friction.
+    const double eta = kPa_s_per_poise * sediment.eta_a_poise * std::exp(sediment.eta_b * cv);
+    if (eta < kViscosityRange_Pa_s.min && !input.viscosity_Pa_s) {
+      m.warnings.push_back(fmt::format(
+          "the relation gives a viscosity of {:.3g} Pa s at Cv = {:.3g}, below that of water; "
+          "water's {:g} Pa s is taken",
+          eta, cv, kViscosityRange_Pa_s.min));
+    }
+    mapped = {std::max(eta, kViscosityRange_Pa_s.min), 0.0};
+    mapped_cohesion = kPa_per_dyne_cm2 * sediment.tau_a_dyne_cm2 * std::exp(sediment.tau_b * cv);
+  }
   auto pick = [](const std::optional<double>& explicit_value, double mapped_value, double& value,
                  ValueSource& source) {
     value = explicit_value.value_or(mapped_value);
@@ -146,22 +189,35 @@ ResolvedMaterial resolve_material(const DebrisInput& input) {
   pick(input.density_kg_m3, mapped_density, m.density_kg_m3, m.density_source);
   pick(input.viscosity_Pa_s, mapped.viscosity_Pa_s, m.viscosity_Pa_s, m.viscosity_source);
   pick(input.friction, mapped.friction, m.friction, m.friction_source);
-  pick(input.cohesion_Pa, kMappedCohesion_Pa, m.cohesion_Pa, m.cohesion_source);
-  // a hydrostatic pore fluid in the saturated mixture (docs/material.md)
+  pick(input.cohesion_Pa, mapped_cohesion, m.cohesion_Pa, m.cohesion_source);
+  // a hydrostatic pore fluid in the saturated mixture (docs/material.md); none where there is no
+  // friction for it to act against
   pick(input.pore_pressure_ratio,
-       std::min(kPoreFluidDensity_kg_m3 / m.density_kg_m3, kPorePressureRatioRange.max),
+       by_concentration
+           ? 0.0
+           : std::min(kPoreFluidDensity_kg_m3 / m.density_kg_m3, kPorePressureRatioRange.max),
        m.pore_pressure_ratio, m.pore_pressure_source);
 
   const bool viscosity_mapped = !input.viscosity_Pa_s;
   const bool friction_mapped = !input.friction;
   const bool below = below_rows(mapped_density);
-  if ((below || above_rows(mapped_density)) && (viscosity_mapped || friction_mapped)) {
+  if (!by_concentration && (below || above_rows(mapped_density)) &&
+      (viscosity_mapped || friction_mapped)) {
     m.extrapolated = true;
     m.extrapolation_reason =
         extrapolation_reason(input.unit_weight_kN_m3, below, viscosity_mapped, friction_mapped);
   }
 
   add_class_warnings(input, m.warnings);
+  if (by_concentration && input.concentration) {
+    const double implied = concentration_of(mapped_density, input.solids_density_kg_m3);
+    if (std::abs(implied - *input.concentration) > 0.01) {
+      m.warnings.push_back(fmt::format(
+          "the concentration Cv = {:g} differs from the {:.3f} that the unit weight and a solids "
+          "density of {:g} kg/m^3 imply; the rheology follows the given concentration",
+          *input.concentration, implied, input.solids_density_kg_m3));
+    }
+  }
   if (input.density_kg_m3) {
     const double relative = std::abs(*input.density_kg_m3 - mapped_density) / mapped_density;
     if (relative > 0.01) {

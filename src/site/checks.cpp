@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "pierflow/material/material.hpp"
 #include "pierflow/site/resolution.hpp"
 #include "sections.hpp"
 
@@ -212,9 +213,30 @@ void check_resolution(const Site& site, Diagnostics& d) {
                       dx_text, particles, kMaxFluidParticles, smallest_accepted_dx_m(site)));
 }
 
+// The concentration the O'Brien & Julien mapping takes from the unit weight lies where the
+// relations were measured.
+void check_debris(const Site& site, Diagnostics& d) {
+  const material::DebrisInput& debris = site.debris;
+  if (debris.mapping != material::RheologyMapping::obrien_julien || debris.concentration ||
+      !d.clean("debris")) {
+    return;
+  }
+  const double cv = material::concentration_of(
+      debris.unit_weight_kN_m3 * 1000.0 / material::kGravity_m_s2, debris.solids_density_kg_m3);
+  const material::Interval range = material::kConcentrationRange;
+  if (range.contains(cv)) return;
+  d.error(d.mark_of("debris.unit_weight_kN_m3"), "debris.unit_weight_kN_m3",
+          fmt::format("{:g} kN/m^3 gives a sediment concentration Cv = {:.3f} (solids {:g} "
+                      "kg/m^3), outside the {:g}-{:g} over which the O'Brien & Julien relations "
+                      "were measured (docs/material.md); the study-table mapping covers it",
+                      debris.unit_weight_kN_m3, cv, debris.solids_density_kg_m3, range.min,
+                      range.max));
+}
+
 }  // namespace
 
 void check_site(const Site& site, Diagnostics& diagnostics) {
+  check_debris(site, diagnostics);
   if (!diagnostics.clean("scene")) return;
   check_piers(site, diagnostics);
   if (diagnostics.clean("simulation.dx_m") && diagnostics.clean("simulation.preset")) {

@@ -78,6 +78,7 @@ std::vector<KeySpec> build_table() {
   const std::string f = "flume";
   const std::string t = "tank";
   const std::string shaped = "rectangle round-ended";
+  const std::string oj = "obrien-julien";
   std::vector<KeySpec> keys = {
       section("site", KeyKind::section, required),
       section("debris", KeyKind::section, required),
@@ -116,7 +117,20 @@ std::vector<KeySpec> build_table() {
               {},
               closed(material::kPorePressureRatioRange),
               {},
-              "1000 kg/m^3 / density"}),
+              "1000 kg/m^3 / density (study-table), 0 (obrien-julien)"}),
+      choice("debris.mapping", material::kRheologyMappingNames, "study-table"),
+      choice("debris.sediment", material::kSedimentNames, required, oj),
+      number({"debris.solids_density_kg_m3",
+              "kg/m^3",
+              material::kDefaultSolidsDensity_kg_m3,
+              closed(material::kSolidsDensityRange_kg_m3),
+              oj}),
+      number({"debris.concentration",
+              "",
+              {},
+              closed(material::kConcentrationRange),
+              oj,
+              "from unit_weight_kN_m3 and solids_density_kg_m3"}),
 
       choice("scene.type", kSceneTypeNames, required),
       number({"scene.platform_length_m", "m", flume.platform_length_m, positive(2000.0), f}),

@@ -69,7 +69,16 @@ void read_debris(MapReader& r, Site& site) {
   d.friction = r.number("friction");
   d.cohesion_Pa = r.number("cohesion_Pa");
   d.pore_pressure_ratio = r.number("pore_pressure_ratio");
-  r.finish("", "");
+  d.mapping = r.choice<material::RheologyMapping>("mapping", material::kRheologyMappingNames)
+                  .value_or(d.mapping);
+  const std::string_view mapping = material::to_string(d.mapping);
+  if (d.mapping == material::RheologyMapping::obrien_julien) {
+    d.sediment = r.required_choice<std::size_t>("sediment", material::kSedimentNames)
+                     .value_or(d.sediment);
+    d.solids_density_kg_m3 = r.number("solids_density_kg_m3").value_or(d.solids_density_kg_m3);
+    d.concentration = r.number("concentration");
+  }
+  r.finish(mapping, fmt::format("the {} mapping", mapping));
 }
 
 FlumeScene read_flume(MapReader& r, Diagnostics& diagnostics) {

@@ -222,6 +222,81 @@ TEST(Material, RejectsAbsurdInput) {
   EXPECT_THROW(pm::resolve_material(in), std::invalid_argument);
 }
 
+// The O'Brien & Julien (1988) relations as published: tau_y = a exp(b Cv) dyne/cm^2 and
+// eta = a exp(b Cv) poise, here for Glenwood 1 at Cv 0.35 (docs/material.md's table: 3.9 Pa and
+// 0.89 Pa s), the yield stress as cohesion without friction.
+TEST(Material, ConcentrationMappingFollowsTheExponentialRelations) {
+  pm::DebrisInput in = input(pm::DebrisClass::low_viscous, 15.0);
+  in.mapping = pm::RheologyMapping::obrien_julien;
+  in.sediment = 5;
+  ASSERT_EQ(pm::kSediments[in.sediment].name, "glenwood-1");
+  in.concentration = 0.35;
+  const pm::ResolvedMaterial m = pm::resolve_material(in);
+  EXPECT_EQ(m.mapping, pm::RheologyMapping::obrien_julien);
+  EXPECT_EQ(m.sediment, "glenwood-1");
+  EXPECT_NEAR(m.cohesion_Pa, 0.1 * 0.0345 * std::exp(20.1 * 0.35), 1e-12);
+  EXPECT_NEAR(m.cohesion_Pa, 3.92, 0.01);
+  EXPECT_NEAR(m.viscosity_Pa_s, 0.1 * 0.00283 * std::exp(23.0 * 0.35), 1e-12);
+  EXPECT_NEAR(m.viscosity_Pa_s, 0.887, 0.001);
+  EXPECT_EQ(m.friction, 0.0);
+  EXPECT_EQ(m.pore_pressure_ratio, 0.0);
+  EXPECT_EQ(m.cohesion_source, pm::ValueSource::mapping);
+  EXPECT_FALSE(m.extrapolated);
+  EXPECT_DOUBLE_EQ(m.density_kg_m3, 15.0 * 1000.0 / pm::kGravity_m_s2);
+  EXPECT_EQ(pm::mapping_text(m), "O'Brien & Julien (1988), sediment glenwood-1 at Cv = 0.35");
+  // Ten times the yield stress for a fall in Cv of ln(10) / b_tau.
+  in.concentration = 0.35 - std::log(10.0) / 20.1;
+  EXPECT_NEAR(m.cohesion_Pa / pm::resolve_material(in).cohesion_Pa, 10.0, 1e-9);
+}
+
+// Without a concentration, Cv comes from the unit weight and the solids' density; outside the
+// fitted 0.10-0.45 the mapping refuses rather than extrapolate.
+TEST(Material, ConcentrationFromTheUnitWeightAndItsRange) {
+  const double rho = 1000.0 + 0.3 * (2650.0 - 1000.0);
+  pm::DebrisInput in = input(pm::DebrisClass::low_viscous, rho * pm::kGravity_m_s2 / 1000.0);
+  in.mapping = pm::RheologyMapping::obrien_julien;
+  const pm::ResolvedMaterial m = pm::resolve_material(in);
+  ASSERT_TRUE(m.concentration);
+  EXPECT_NEAR(*m.concentration, 0.3, 1e-12);
+  EXPECT_NEAR(pm::concentration_of(rho, 2650.0), 0.3, 1e-12);
+  in.solids_density_kg_m3 = 2400.0;  // lighter solids: more of them for the same unit weight
+  EXPECT_GT(*pm::resolve_material(in).concentration, 0.3);
+  in.unit_weight_kN_m3 = 20.0;  // Cv 0.62: a viscous debris flow, outside the relations
+  in.solids_density_kg_m3 = 2650.0;
+  EXPECT_THROW(pm::resolve_material(in), std::invalid_argument);
+  in.unit_weight_kN_m3 = 15.0;
+  in.concentration = 0.05;
+  EXPECT_THROW(pm::resolve_material(in), std::invalid_argument);
+  // A given concentration the unit weight contradicts is a warning; the rheology follows it.
+  in.concentration = 0.2;
+  const pm::ResolvedMaterial given = pm::resolve_material(in);
+  EXPECT_EQ(*given.concentration, 0.2);
+  bool warned = false;
+  for (const std::string& w : given.warnings) warned |= contains(w, "the concentration Cv = 0.2");
+  EXPECT_TRUE(warned);
+}
+
+// A relation that falls below water's viscosity at low Cv gives water's, and says so; explicit
+// values still win.
+TEST(Material, ConcentrationMappingKeepsWatersViscosityAndExplicitValues) {
+  pm::DebrisInput in = input(pm::DebrisClass::low_viscous, 12.0);
+  in.mapping = pm::RheologyMapping::obrien_julien;
+  in.sediment = 4;
+  ASSERT_EQ(pm::kSediments[in.sediment].name, "aspen-mine-source-area");
+  in.concentration = 0.10;  // 0.00055 Pa s by the relation
+  const pm::ResolvedMaterial m = pm::resolve_material(in);
+  EXPECT_EQ(m.viscosity_Pa_s, pm::kViscosityRange_Pa_s.min);
+  bool warned = false;
+  for (const std::string& w : m.warnings) warned |= contains(w, "below that of water");
+  EXPECT_TRUE(warned);
+  in.cohesion_Pa = 50.0;
+  in.friction = 0.1;
+  const pm::ResolvedMaterial given = pm::resolve_material(in);
+  EXPECT_EQ(given.cohesion_Pa, 50.0);
+  EXPECT_EQ(given.cohesion_source, pm::ValueSource::site);
+  EXPECT_EQ(given.friction, 0.1);
+}
+
 TEST(Material, ClassNamesRoundTrip) {
   for (const std::string_view name : pm::kDebrisClassNames) {
     const auto c = pm::parse_debris_class(name);

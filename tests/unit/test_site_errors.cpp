@@ -62,6 +62,16 @@ const std::vector<Case> kCases = {
       "got 6 s",
       "coarse-spacing.yaml:10:39: piers[0]: the pier diameter 0.3 m spans only 2 particle "
       "spacings (dx_m = 0.15 m); at least 3 are needed, so dx_m must be at most 0.1 m"}},
+    {"concentration-key-for-table.yaml",
+     {"concentration-key-for-table.yaml:3:51: debris.sediment: `sediment` does not apply to the "
+      "study-table mapping (only to: obrien-julien)"}},
+    {"concentration-out-of-range.yaml",
+     {"concentration-out-of-range.yaml:6:22: debris.unit_weight_kN_m3: 20 kN/m^3 gives a sediment "
+      "concentration Cv = 0.630 (solids 2650 kg/m^3), outside the 0.1-0.45 over which the "
+      "O'Brien & Julien relations were measured (docs/material.md); the study-table mapping "
+      "covers it"}},
+    {"concentration-without-sediment.yaml",
+     {"concentration-without-sediment.yaml:3:1: debris.sediment: required key is missing"}},
     {"duplicate-key.yaml",
      {"duplicate-key.yaml:6:3: debris.unit_weight_kN_m3: duplicate key `unit_weight_kN_m3` (first "
       "given at line 5)"}},

@@ -220,6 +220,27 @@ TEST(SiteLoad, EffectKeysKeepWhatWasGiven) {
       ps::SiteError);
 }
 
+// The O'Brien & Julien mapping's keys land in the debris input; they belong to that mapping
+// only.
+TEST(SiteLoad, ConcentrationMappingKeys) {
+  const std::string sections = R"(
+site: {name: mud}
+scene: {type: flume}
+piers: [{shape: cylinder}]
+)";
+  const ps::Site site = parse(sections +
+                              "debris: {class: low-viscous, unit_weight_kN_m3: 15.0, mapping: "
+                              "obrien-julien, sediment: glenwood-4, solids_density_kg_m3: 2700, "
+                              "concentration: 0.3}\n");
+  EXPECT_EQ(site.debris.mapping, pm::RheologyMapping::obrien_julien);
+  EXPECT_EQ(pm::kSediments[site.debris.sediment].name, "glenwood-4");
+  EXPECT_EQ(site.debris.solids_density_kg_m3, 2700.0);
+  EXPECT_EQ(site.debris.concentration, 0.3);
+  const ps::Site plain = parse(kMinimalFlume);
+  EXPECT_EQ(plain.debris.mapping, pm::RheologyMapping::study_table);
+  EXPECT_FALSE(plain.debris.concentration);
+}
+
 // The design section's partial factors: absent, 1.0 and characteristic; one factor for every
 // load, or one per load kind.
 TEST(SiteLoad, DesignFactorsLandInTheirFields) {

@@ -5,6 +5,7 @@
 //
 // This stage takes plain values; it knows nothing of site files.
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -87,10 +88,60 @@ inline constexpr Interval kPorePressureRatioRange = {0.0, 0.9};
 // hydrostatic pore fluid in a saturated mixture, lambda = rho_water / rho (docs/material.md).
 inline constexpr double kPoreFluidDensity_kg_m3 = 1000.0;
 
+// How the rheology is mapped from the debris a site describes (docs/material.md): the study's
+// table by unit weight (the laboratory calibration of the flume), or the exponential relations
+// of O'Brien & Julien (1988) by volumetric sediment concentration, the field practice of mudflow
+// models such as FLO-2D.
+enum class RheologyMapping { study_table, obrien_julien };
+inline constexpr std::array<std::string_view, 2> kRheologyMappingNames = {"study-table",
+                                                                          "obrien-julien"};
+std::string_view to_string(RheologyMapping mapping);
+
+// One sediment of O'Brien & Julien (1988, J. Hydraul. Eng. 114(8), 877-887) as the FLO-2D
+// Reference Manual tabulates them, in the published units: yield stress
+// tau_y = tau_a exp(tau_b Cv) in dyne/cm^2, Bingham viscosity eta = eta_a exp(eta_b Cv) in poise.
+struct Sediment {
+  std::string_view name;
+  double tau_a_dyne_cm2, tau_b;
+  double eta_a_poise, eta_b;
+};
+inline constexpr std::array<Sediment, 8> kSediments = {{
+    {"aspen-pit-1", 0.181, 25.7, 0.0360, 22.1},
+    {"aspen-pit-2", 2.72, 10.4, 0.0538, 14.5},
+    {"aspen-natural-soil", 0.152, 18.7, 0.00136, 28.4},
+    {"aspen-mine-fill", 0.0473, 21.1, 0.128, 12.0},
+    {"aspen-mine-source-area", 0.291, 14.3, 0.000201, 33.1},
+    {"glenwood-1", 0.0345, 20.1, 0.00283, 23.0},
+    {"glenwood-3", 0.000707, 29.8, 0.00632, 19.9},
+    {"glenwood-4", 0.00172, 29.5, 0.000602, 33.1},
+}};
+// Site-file spelling of each sediment, indexed as kSediments.
+inline constexpr std::array<std::string_view, kSediments.size()> kSedimentNames = [] {
+  std::array<std::string_view, kSediments.size()> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = kSediments[i].name;
+  return names;
+}();
+inline constexpr double kPa_per_dyne_cm2 = 0.1;
+inline constexpr double kPa_s_per_poise = 0.1;
+// Volumetric sediment concentrations the relations were measured over (docs/material.md); the
+// mapping refuses a concentration outside them rather than extrapolate an exponential.
+inline constexpr Interval kConcentrationRange = {0.10, 0.45};
+// Density of the sediment's solids, kg/m^3; quartz by default.
+inline constexpr Interval kSolidsDensityRange_kg_m3 = {2000.0, 3000.0};
+inline constexpr double kDefaultSolidsDensity_kg_m3 = 2650.0;
+// Cv of a water-sediment mixture of this density: (rho - rho_water) / (rho_s - rho_water).
+double concentration_of(double density_kg_m3, double solids_density_kg_m3);
+
 // What a site says about its debris. Explicit values (the optionals) win over the mapping.
 struct DebrisInput {
   DebrisClass debris_class = DebrisClass::low_viscous;
   double unit_weight_kN_m3 = 0.0;
+  RheologyMapping mapping = RheologyMapping::study_table;
+  // obrien_julien only: the sediment (an index into kSediments), its solids' density, and the
+  // concentration; without one, Cv = concentration_of(unit weight / g, solids density).
+  std::size_t sediment = 0;
+  double solids_density_kg_m3 = kDefaultSolidsDensity_kg_m3;
+  std::optional<double> concentration;
   std::optional<double> density_kg_m3;
   std::optional<double> viscosity_Pa_s;
   std::optional<double> friction;  // dimensionless
@@ -103,6 +154,10 @@ enum class ValueSource { mapping, site };
 std::string_view to_string(ValueSource source);
 
 struct ResolvedMaterial {
+  RheologyMapping mapping = RheologyMapping::study_table;
+  // obrien_julien: the sediment's name and the concentration the relations were evaluated at.
+  std::string sediment;
+  std::optional<double> concentration;
   double density_kg_m3 = 0.0;
   double viscosity_Pa_s = 0.0;  // Bingham viscosity eta_b
   double friction = 0.0;        // mu of the study's table, dimensionless
@@ -123,6 +178,10 @@ struct ResolvedMaterial {
   // unit weight); none of them stops a run.
   std::vector<std::string> warnings;
 };
+
+// The mapping in words, for the run's opening lines and the report: "the study's table by unit
+// weight" or "O'Brien & Julien (1988), sediment glenwood-1 at Cv = 0.35".
+std::string mapping_text(const ResolvedMaterial& material);
 
 // Maps class and unit weight to the material (docs/material.md). Throws std::invalid_argument
 // when a value lies outside its accepted range above.
