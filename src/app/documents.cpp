@@ -27,6 +27,10 @@ json material_json(const material::DebrisInput& input, const material::ResolvedM
       {"extrapolated", material.extrapolated},
       {"extrapolation_reason", material.extrapolation_reason},
       {"warnings", material.warnings},
+      {"mapping", std::string(material::to_string(material.mapping))},
+      {"mapping_text", material::mapping_text(material)},
+      {"sediment", material.concentration ? json(material.sediment) : json(nullptr)},
+      {"concentration", material.concentration ? json(*material.concentration) : json(nullptr)},
   };
 }
 

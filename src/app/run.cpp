@@ -161,6 +161,7 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
              m.friction, source_note(m.friction_source), m.pore_pressure_ratio,
              source_note(m.pore_pressure_source), m.effective_friction(), m.cohesion_Pa,
              source_note(m.cohesion_source));
+  fmt::print(out, "mapping: {}\n", material::mapping_text(m));
   if (m.extrapolated)
     fmt::print(out, "warning: extrapolated rheology: {}\n", m.extrapolation_reason);
   for (const std::string& w : m.warnings) fmt::print(out, "warning: {}\n", w);

@@ -167,6 +167,7 @@ RunRecord load_run(const fs::path& dir) {
   r.unit_weight_kN_m3 = number(m, "unit_weight_kN_m3", summary_file);
   r.extrapolated = m.value("extrapolated", false);
   r.extrapolation_reason = m.value("extrapolation_reason", std::string());
+  r.material_mapping = m.value("mapping_text", std::string("the study's table by unit weight"));
   if (const auto effects = summary.find("effects"); effects != summary.end()) {
     for (const json& e : *effects) {
       if (e.value("name", std::string()) == "turbulence_closure") {

@@ -170,6 +170,7 @@ std::vector<EchoRow> input_rows(const assess::Assessment& a) {
                   fmt::format("class {}, unit weight {:g} kN/m^3, density {:.4g} kg/m^3{}",
                               material::to_string(r.debris_class), r.unit_weight_kN_m3,
                               r.density_kg_m3, source_of(in.material_sources, "density_kg_m3"))});
+  rows.push_back({"material", "mapping", r.material_mapping});
   rows.push_back(
       {"material", "SPH parameters",
        fmt::format("Bingham viscosity eta_b {:g} Pa s{}; friction mu {}{}; cohesion c {}{}; "

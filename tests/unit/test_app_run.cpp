@@ -52,6 +52,42 @@ app::PreparedRun completed_short_run(const fs::path& dir, bool force = true) {
 
 }  // namespace
 
+// The mapping that produced the material is named in the run's files and its report.
+TEST(AppRun, TheMaterialMappingIsRecordedAndReported) {
+  ScratchDir dir;
+  std::string site = report::read_file(kSite);
+  const std::string debris =
+      "  unit_weight_kN_m3: 14.1264   # kN/m^3; 1440 kg/m^3, the study's case #2\n";
+  ASSERT_NE(site.find(debris), std::string::npos);
+  site.replace(site.find(debris), debris.size(),
+               "  unit_weight_kN_m3: 14.1264\n  mapping: obrien-julien\n  sediment: glenwood-1\n");
+  report::write_file_atomic(dir / "mud.yaml", site);
+  app::RunRequest request = tiny_tank();
+  request.site_file = dir / "mud.yaml";
+  request.out_dir = dir / "run";
+  request.duration_s = 0.002;
+  std::ostringstream out;
+  app::RunControl control;
+  control.out = &out;
+  ASSERT_EQ(app::run_site(request, control).status, app::RunStatus::complete);
+  EXPECT_NE(
+      out.str().find("\nmapping: O'Brien & Julien (1988), sediment glenwood-1 at Cv = 0.267"),
+      std::string::npos)
+      << out.str();
+  const nlohmann::json m = report::read_json_file(dir / "run" / "parameters.json")["material"];
+  EXPECT_EQ(m["mapping"], "obrien-julien");
+  EXPECT_EQ(m["sediment"], "glenwood-1");
+  EXPECT_NEAR(m["concentration"].get<double>(), 0.267, 0.001);
+  EXPECT_EQ(m["friction"], 0.0);
+  EXPECT_NE(report::read_file(dir / "run" / "report.md")
+                .find("O'Brien & Julien (1988), sediment glenwood-1"),
+            std::string::npos);
+  // The study's table, named so, for the fixture as it is.
+  completed_short_run(dir / "plain");
+  EXPECT_EQ(report::read_json_file(dir / "plain" / "parameters.json")["material"]["mapping"],
+            "study-table");
+}
+
 TEST(AppRun, ExitCodes) {
   EXPECT_EQ(app::exit_code(app::RunStatus::complete), 0);
   EXPECT_EQ(app::exit_code(app::RunStatus::failed), 1);

@@ -88,6 +88,9 @@ struct RunRecord {
   double density_kg_m3 = 0.0, viscosity_Pa_s = 0.0, unit_weight_kN_m3 = 0.0;
   bool extrapolated = false;
   std::string extrapolation_reason;
+  // How the rheology was mapped, in words (material::mapping_text; the study's table for a run
+  // of a pierflow before the choice).
+  std::string material_mapping;
   bool turbulence_closure = false;  // the run carried the Smagorinsky closure (summary effects)
   std::string closure_reason;       // why (the effect's reason)
   std::optional<RegimeEstimateRecord> regime_estimate;  // none: not recorded (an older run)
