@@ -5,11 +5,11 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(pierflow_run STATIC assess_dir.cpp batch.cpp calibration.cpp checkpoint.cpp documents.cpp
-            guards.cpp plan.cpp progress.cpp run.cpp run_dir_lock.cpp)
+            guards.cpp plan.cpp progress.cpp run.cpp)
 target_include_directories(pierflow_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pierflow_run
   PUBLIC pierflow_site pierflow_material pierflow_scene pierflow_probe pierflow_report
-         pierflow_assess pierflow_pages
+         pierflow_assess pierflow_pages pierflow_rundir
          nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 # Part of the machine key of the throughput calibration (calibration.hpp).

@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include "pierflow/pages/pages.hpp"
+#include "pierflow/rundir/layout.hpp"
 
 namespace pierflow::app {
 
@@ -46,7 +47,7 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
       fmt::print(out, "    - from the site data: {}\n", f.because);
     }
     fmt::print(out, "  what to do:    {}\n", assess::what_to_do(p.reach));
-    fmt::print(out, "report: {}\n", (a.run.dir / "report.html").string());
+    fmt::print(out, "report: {}\n", (a.run.dir / rundir::kReportHtmlFile).string());
     return;
   }
   const bool face = p.load_component == "impact face";
@@ -110,7 +111,7 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
   for (const assess::Finding& f : p.risk.withheld) {
     fmt::print(out, "    - {} ({}): {}\n", assess::to_string(f.topic), f.rule, f.text);
   }
-  fmt::print(out, "report: {}\n", (a.run.dir / "report.html").string());
+  fmt::print(out, "report: {}\n", (a.run.dir / rundir::kReportHtmlFile).string());
 }
 
 assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostream* out,

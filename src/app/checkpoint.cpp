@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pierflow/report/atomic_file.hpp"
+#include "pierflow/rundir/layout.hpp"
 
 namespace pierflow::app {
 
@@ -153,7 +154,7 @@ void write_checkpoint(const fs::path& run_dir, const RunCheckpoint& c) {
   put_u64(bytes, c.solver_state.size());
   bytes += c.solver_state;
   put_u64(bytes, fnv1a(bytes));
-  report::write_file_atomic(run_dir / kCheckpointFile, bytes);
+  report::write_file_atomic(run_dir / rundir::kCheckpointFile, bytes);
 }
 
 RunCheckpoint read_checkpoint(const fs::path& file) {

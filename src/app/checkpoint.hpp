@@ -3,10 +3,10 @@
 // to continue bit for bit, in one file `checkpoint.bin` of its run directory, written atomically
 // (a kill while it is written leaves the previous checkpoint whole).
 //
-// Layout: the line `pierflow run checkpoint 4`, then a little-endian u64 byte count and a JSON
-// header (the request the run was started with, wall time so far, steps and time, the state of
-// the pier sampler and of the snapshot writer), then a u64 byte count and the solver's
-// Solver::save_state stream, then the FNV-1a 64-bit hash of all bytes before it.
+// Layout (of rundir::kCheckpointFile): the line `pierflow run checkpoint 4`, then a little-endian
+// u64 byte count and a JSON header (the request the run was started with, wall time so far, steps
+// and time, the state of the pier sampler and of the snapshot writer), then a u64 byte count and
+// the solver's Solver::save_state stream, then the FNV-1a 64-bit hash of all bytes before it.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -16,8 +16,6 @@
 #include "run.hpp"
 
 namespace pierflow::app {
-
-inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 
 struct RunCheckpoint {
   RunRequest request;  // as the run was started (site file as given, overrides, threads)

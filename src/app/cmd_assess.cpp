@@ -8,8 +8,8 @@
 
 #include "assess_dir.hpp"
 #include "commands.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 #include "run.hpp"
-#include "run_dir_lock.hpp"
 
 namespace pierflow::app {
 

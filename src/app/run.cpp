@@ -19,20 +19,21 @@
 #include "checkpoint.hpp"
 #include "documents.hpp"
 #include "guards.hpp"
-#include "pierflow/pages/pages.hpp"
 #include "pierflow/probe/deposit.hpp"
 #include "pierflow/probe/pier_sampler.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/csv.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/rundir/layout.hpp"
+#include "pierflow/rundir/run_dir.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 #include "pierflow/scene/pier.hpp"
 #include "pierflow/site/resolution.hpp"
 #include "pierflow/sph/solver.hpp"
 #include "pierflow/version.hpp"
 #include "plan.hpp"
 #include "progress.hpp"
-#include "run_dir_lock.hpp"
 
 namespace pierflow::app {
 
@@ -40,14 +41,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// What the run directory holds; a directory with a summary.json is a previous run whose files
-// these are, and only these are replaced, the reports first.
-constexpr const char* kRunFiles[] = {
-    pages::kReportFiles[0], pages::kReportFiles[1], "site.yaml",
-    "parameters.json",      "summary.json",         "series.csv",
-    "series.csv.partial",   "snapshots.pvd",        "checkpoint.bin"};
-constexpr const char* kRunDirs[] = {pages::kFiguresDir, "snapshots", "deposit"};
 
 std::string resolution_label(const site::Simulation& simulation) {
   if (simulation.dx_from_preset) return std::string(site::to_string(simulation.preset));
@@ -217,76 +210,6 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
   out.flush();
 }
 
-// Removes the files of a previous run from `dir`, or creates it. Throws InputError, with
-// nothing changed, when `dir` is something else, or holds a completed run and `force` is not
-// given.
-void prepare_run_dir(const fs::path& dir, bool force, std::ostream* out) {
-  if (!fs::exists(dir)) {
-    fs::create_directories(dir);
-    return;
-  }
-  if (!fs::is_directory(dir)) {
-    throw InputError(fmt::format("{}: exists and is not a directory", dir.string()));
-  }
-  if (fs::is_empty(dir)) return;
-  if (!fs::exists(dir / "summary.json")) {
-    throw InputError(fmt::format(
-        "{}: not empty and holds no summary.json, so it is not a pierflow run directory; give "
-        "another --out",
-        dir.string()));
-  }
-  const bool complete = holds_completed_run(dir);
-  if (complete && !force) {
-    throw InputError(fmt::format(
-        "{}: holds a completed run; it is kept. --force replaces it (its files are removed "
-        "first), or give another --out",
-        dir.string()));
-  }
-  if (out) {
-    fmt::print(*out, "replacing the previous {}run in {}\n", complete ? "completed " : "",
-               dir.string());
-  }
-  // The summary goes first, atomically: stopped part way through (a kill), the directory holds
-  // no run that reads as complete, and the next run replaces it without --force.
-  report::write_json_file(
-      dir / "summary.json",
-      {{"pierflow", build_json()}, {"run", {{"complete", false}, {"stopped", "replaced"}}}});
-  for (const char* name : kRunFiles) fs::remove(dir / name);
-  for (const char* name : kRunDirs) fs::remove_all(dir / name);
-}
-
-// Removes the reports of an assessment (report.html, report.md, figures/) from a run directory.
-void remove_reports(const fs::path& dir) {
-  for (const char* name : pages::kReportFiles) fs::remove(dir / name);
-  fs::remove_all(dir / pages::kFiguresDir);
-}
-
-// Before a resumed run continues: removes the temporaries of atomic writes a kill interrupted
-// (`.<name>.tmp-<pid>-<n>`), every output numbered from `outputs` on (written after the
-// checkpoint; the resumed run writes them again), and the reports of an assessment of the
-// stopped run (`pierflow assess` on it), which the continued run makes out of date.
-void clean_for_resume(const fs::path& dir, std::size_t outputs) {
-  for (const fs::path& sub : {dir, dir / "snapshots", dir / "deposit"}) {
-    if (!fs::is_directory(sub)) continue;
-    std::vector<fs::path> stale;
-    for (const fs::directory_entry& e : fs::directory_iterator(sub)) {
-      const std::string name = e.path().filename().string();
-      if (name.starts_with(".") && name.find(".tmp-") != std::string::npos) stale.push_back(e);
-    }
-    for (const fs::path& p : stale) fs::remove(p);
-  }
-  for (std::size_t k = outputs;; ++k) {
-    bool any = false;
-    for (const fs::path& file :
-         {probe::SnapshotWriter::snapshot_file(k), probe::SnapshotWriter::deposit_file(k),
-          probe::SnapshotWriter::occupancy_file(k)}) {
-      any = fs::remove(dir / file) || any;
-    }
-    if (!any) break;
-  }
-  remove_reports(dir);
-}
-
 // Cells of the deposit grid whose centre lies inside a pier.
 probe::PlanRegion deposit_region(const scene::Scene& scene) {
   const double dx = scene.settings.dx_m;
@@ -356,17 +279,6 @@ std::vector<std::string> series_comments(const PreparedRun& run) {
 }
 
 }  // namespace
-
-bool holds_completed_run(const fs::path& dir) {
-  if (!fs::is_regular_file(dir / "summary.json")) return false;
-  try {
-    const json summary = report::read_json_file(dir / "summary.json");
-    const json* run = summary.contains("run") ? &summary["run"] : nullptr;
-    return run && run->is_object() && run->value("complete", false) == true;
-  } catch (const std::exception&) {
-    return false;  // unreadable: a run that never finished writing its summary
-  }
-}
 
 int exit_code(const RunOutcome& outcome) {
   if (outcome.status == RunStatus::complete && outcome.verdict == assess::Outcome::not_assessed) {
@@ -464,15 +376,14 @@ site::Site requested_site(const RunRequest& request) {
 }
 
 PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides) {
-  const fs::path checkpoint_file = run_dir / kCheckpointFile;
+  const fs::path checkpoint_file = run_dir / rundir::kCheckpointFile;
   if (!fs::exists(checkpoint_file)) {
-    const bool complete =
-        fs::exists(run_dir / "summary.json") &&
-        report::read_json_file(run_dir / "summary.json")["run"].value("complete", false);
+    const bool complete = fs::exists(run_dir / rundir::kSummaryFile) &&
+                          rundir::read_summary(run_dir)["run"].value("complete", false);
     throw InputError(
         complete ? fmt::format("{}: the run is complete; nothing to resume", run_dir.string())
                  : fmt::format("{}: holds no {}, so there is no run to resume", run_dir.string(),
-                               kCheckpointFile));
+                               rundir::kCheckpointFile));
   }
   auto checkpoint = std::make_shared<RunCheckpoint>(read_checkpoint(checkpoint_file));
   // What the checkpoint continues must be there, checked before anything changes.
@@ -482,10 +393,10 @@ PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides)
   };
   if (checkpoint->sampler) {
     const std::optional<std::uintmax_t> size =
-        report::CsvSeriesWriter::continuable_bytes(run_dir / "series.csv");
+        report::CsvSeriesWriter::continuable_bytes(run_dir / rundir::kSeriesFile);
     if (!size || *size < checkpoint->sampler->position.bytes) {
-      throw missing(fmt::format("{} bytes of series.csv, which {}",
-                                checkpoint->sampler->position.bytes,
+      throw missing(fmt::format("{} bytes of {}, which {}", checkpoint->sampler->position.bytes,
+                                rundir::kSeriesFile,
                                 size ? fmt::format("holds only {}", *size) : "is missing"));
     }
   }
@@ -494,16 +405,16 @@ PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides)
       throw missing(fmt::format("the output {}, which is missing", e.file.string()));
   }
   RunRequest request = checkpoint->request;
-  request.site_file = run_dir / "site.yaml";
+  request.site_file = run_dir / rundir::kSiteFile;
   if (overrides.threads > 0) request.threads = overrides.threads;
   request.checkpoint_interval_min = overrides.checkpoint_interval_min;
   // the run's own copy of its site, read as the pierflow that began the run read it
   PreparedRun run = prepare(request, site::AbsentPiers::earlier_default);
   if (checkpoint->sampler) {
     // A series begun by an older pierflow has other columns: it cannot be continued.
-    const fs::path file = fs::exists(run_dir / "series.csv.partial")
-                              ? run_dir / "series.csv.partial"
-                              : run_dir / "series.csv";
+    const fs::path file = fs::exists(run_dir / rundir::kPartialSeriesFile)
+                              ? run_dir / rundir::kPartialSeriesFile
+                              : run_dir / rundir::kSeriesFile;
     const std::vector<std::string> columns =
         probe::series_columns(probe::pier_load_layouts(run.scene));
     if (series_header(file) != columns) {
@@ -544,11 +455,12 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     try {
       solver.load_state(state);
     } catch (const std::runtime_error& e) {
-      throw InputError(fmt::format("{}: {}", (run.run_dir / kCheckpointFile).string(), e.what()));
+      throw InputError(
+          fmt::format("{}: {}", (run.run_dir / rundir::kCheckpointFile).string(), e.what()));
     }
     if (resume->sampler.has_value() == scene.piers.empty()) {
       throw InputError(fmt::format("{}: the checkpoint's pier series does not fit the site",
-                                   (run.run_dir / kCheckpointFile).string()));
+                                   (run.run_dir / rundir::kCheckpointFile).string()));
     }
   }
   const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
@@ -559,11 +471,11 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       why && !resume && !run.request.confirmed) {
     throw InputError(confirmation_error(run, *why));
   }
-  std::optional<RunDirLock> lock;  // held to the end, the final assessment included
+  std::optional<rundir::RunDirLock> lock;  // held to the end, the final assessment included
   try {
     // An existing directory is locked before anything in it changes; a new one once made.
     if (fs::is_directory(run.run_dir)) lock.emplace(run.run_dir);
-    if (resume && !fs::exists(run.run_dir / kCheckpointFile)) {
+    if (resume && !fs::exists(run.run_dir / rundir::kCheckpointFile)) {
       // the run that held the directory completed (and removed its checkpoint) meanwhile
       throw InputError(
           fmt::format("{}: the run is complete; nothing to resume", run.run_dir.string()));
@@ -571,11 +483,11 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     if (resume) {
       if (control.out) {
         fmt::print(*control.out, "resuming at t = {:g} s (step {}) from {}\n", solver.time(),
-                   solver.steps(), (run.run_dir / kCheckpointFile).string());
+                   solver.steps(), (run.run_dir / rundir::kCheckpointFile).string());
       }
-      clean_for_resume(run.run_dir, resume->snapshots.written.size());
+      rundir::clean_for_resume(run.run_dir, resume->snapshots.written.size());
     } else {
-      prepare_run_dir(run.run_dir, run.request.force, control.out);
+      rundir::prepare_for_new_run(run.run_dir, run.request.force, control.out);
     }
     if (!lock) lock.emplace(run.run_dir);
   } catch (const fs::filesystem_error& e) {
@@ -585,7 +497,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
 
   RunOutcome outcome;
   outcome.run_dir = run.run_dir;
-  outcome.summary_path = run.run_dir / "summary.json";
+  outcome.summary_path = run.run_dir / rundir::kSummaryFile;
   const Clock::time_point start = Clock::now();
   const double earlier_wall_s = resume ? resume->wall_time_s : 0.0;
   auto wall_time_s = [&] {
@@ -626,18 +538,18 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
     if (*stopped) run_section["stopped"] = stopped;
     if (!outcome.error.empty()) run_section["error"] = outcome.error;
     json outputs = {
-        {"site", "site.yaml"},
-        {"parameters", "parameters.json"},
-        {"snapshots_pvd", "snapshots.pvd"},
+        {"site", rundir::kSiteFile},
+        {"parameters", rundir::kParametersFile},
+        {"snapshots_pvd", rundir::kSnapshotsIndexFile},
         {"snapshots_boundary", snapshots && snapshots->boundary_particles() > 0
-                                   ? json(probe::SnapshotWriter::boundary_file().generic_string())
+                                   ? json(rundir::boundary_file().generic_string())
                                    : json(nullptr)},
-        {"deposit_dir", "deposit"},
+        {"deposit_dir", rundir::kDepositDir},
         {"snapshots", snapshots ? snapshots->count() : 0},
         {"series", nullptr},
     };
     if (sampler) {
-      outputs["series"] = {{"file", "series.csv"},          {"format", probe::kSeriesFormat},
+      outputs["series"] = {{"file", rundir::kSeriesFile},   {"format", probe::kSeriesFormat},
                            {"columns", sampler->columns()}, {"rate_Hz", sampler->rate_Hz()},
                            {"samples", sampler->samples()}, {"piers", pier_loads_json(*sampler)}};
     }
@@ -689,9 +601,9 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
   };
   try {
     if (!resume) {  // a resumed run keeps the inputs its first session wrote
-      report::write_file_atomic(run.run_dir / "site.yaml", run.site_text);
+      report::write_file_atomic(run.run_dir / rundir::kSiteFile, run.site_text);
       report::write_json_file(
-          run.run_dir / "parameters.json",
+          run.run_dir / rundir::kParametersFile,
           {{"pierflow", build_json()},
            {"site",
             {{"name", run.site.name},
@@ -715,10 +627,10 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
 
     if (!scene.piers.empty()) {
       if (resume) {
-        sampler.emplace(solver, probe::probed_piers(scene), run.run_dir / "series.csv",
+        sampler.emplace(solver, probe::probed_piers(scene), run.run_dir / rundir::kSeriesFile,
                         *resume->sampler);
       } else {
-        sampler.emplace(solver, probe::probed_piers(scene), run.run_dir / "series.csv",
+        sampler.emplace(solver, probe::probed_piers(scene), run.run_dir / rundir::kSeriesFile,
                         series_comments(run));
       }
     }
@@ -777,7 +689,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
         summary(complete, complete                                   ? ""
                           : outcome.status == RunStatus::interrupted ? "interrupted"
                                                                      : "instability"));
-    if (complete) fs::remove(run.run_dir / kCheckpointFile);
+    if (complete) fs::remove(run.run_dir / rundir::kCheckpointFile);
   } catch (const std::exception& e) {
     outcome.status = RunStatus::failed;
     outcome.error = e.what();
@@ -799,7 +711,7 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
       // No report may stand for this run: one of an earlier assessment (before a --resume) or a
       // half-made one. The summary goes back to the run's own keys, with the error.
       try {
-        remove_reports(run.run_dir);
+        rundir::remove_reports(run.run_dir);
         report::write_json_file(outcome.summary_path, summary(true, "error"));
       } catch (const std::exception& again) {
         outcome.error +=

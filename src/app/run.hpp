@@ -19,6 +19,7 @@
 
 #include "pierflow/assess/verdict.hpp"
 #include "pierflow/material/material.hpp"
+#include "pierflow/rundir/input_error.hpp"
 #include "pierflow/scene/scene.hpp"
 #include "pierflow/site/site.hpp"
 #include "pierflow/site/site_error.hpp"
@@ -37,11 +38,9 @@ inline constexpr int kExitNotAssessed = 4;
 inline constexpr int kExitInterrupted = 130;  // SIGINT or SIGTERM
 
 // A problem with what the user asked for, found before anything is written (other than the
-// site file's own diagnostics, which come as site::SiteError).
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// site file's own diagnostics, which come as site::SiteError): the run directory's checks throw
+// it too.
+using rundir::InputError;
 
 struct RunRequest {
   std::filesystem::path site_file;
@@ -153,9 +152,6 @@ struct RunOutcome {
 int exit_code(RunStatus status);
 // exit_code(status), and kExitNotAssessed for a completed run whose verdict is not assessed.
 int exit_code(const RunOutcome& outcome);
-
-// True when `dir` holds a completed run: its summary.json says `run.complete: true`.
-bool holds_completed_run(const std::filesystem::path& dir);
 
 // Builds the solver, prints the plan, creates the run directory and runs to the duration (or
 // until stopped). Throws InputError (before anything is written) when the run directory cannot

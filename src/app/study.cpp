@@ -10,6 +10,7 @@
 
 #include "calibration.hpp"
 #include "guards.hpp"
+#include "pierflow/rundir/run_dir.hpp"
 #include "progress.hpp"
 
 namespace pierflow::app {
@@ -209,7 +210,7 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     table.site = prepared.site.name;
     table.duration_s = prepared.site.simulation.duration_s;
     // a rung's completed run is refused before any rung runs, not when its turn comes
-    if (!request.force && holds_completed_run(*r.out_dir)) {
+    if (!request.force && rundir::holds_completed_run(*r.out_dir)) {
       throw InputError(fmt::format(
           "{}: holds a completed run of an earlier study; it is kept. --force replaces the "
           "study's runs, or give another --out",

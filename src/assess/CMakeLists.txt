@@ -15,6 +15,6 @@ add_library(pierflow_assess STATIC
   vacuum_zone.cpp
   verdict.cpp)
 target_link_libraries(pierflow_assess
-  PUBLIC pierflow_options pierflow_report pierflow_site pierflow_version
+  PUBLIC pierflow_options pierflow_report pierflow_rundir pierflow_site pierflow_version
          nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)

@@ -7,6 +7,7 @@
 #include "pierflow/assess/assessment.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "pierflow/version.hpp"
 
 namespace pierflow::assess {
@@ -399,7 +400,10 @@ json assessment_json(const Assessment& a) {
         {"piers", piers},
         {"run_complete", a.run.complete},
         {"warnings", a.warnings},
-        {"reports", {{"html", "report.html"}, {"markdown", "report.md"}, {"figures", "figures"}}}}},
+        {"reports",
+         {{"html", rundir::kReportHtmlFile},
+          {"markdown", rundir::kReportMarkdownFile},
+          {"figures", rundir::kFiguresDir}}}}},
       {"loads", loads_json(p, p.loads, load_component_text(p), a.settings)},
       {"net_loads", loads_json(p, p.net_loads, net_component_text(a), a.settings)},
       {"pier_loads", pier_loads_json(p)},
@@ -446,7 +450,7 @@ json assessment_json(const Assessment& a) {
 }
 
 void update_summary(const Assessment& a) {
-  const std::filesystem::path file = a.run.dir / "summary.json";
+  const std::filesystem::path file = a.run.dir / rundir::kSummaryFile;
   json summary = report::read_json_file(file);
   const json keys = assessment_json(a);
   for (const auto& [k, v] : keys.items()) summary[k] = v;

@@ -15,6 +15,8 @@
 #include "pierflow/report/csv.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/report/vtu_read.hpp"
+#include "pierflow/rundir/layout.hpp"
+#include "pierflow/rundir/run_dir.hpp"
 #include "pierflow/site/site.hpp"
 #include "pierflow/site/site_error.hpp"
 
@@ -53,9 +55,11 @@ Enum named(const json& j, std::string_view name, const std::array<std::string_vi
                                 fmt::join(names, ", ")));
 }
 
-json read_json(const fs::path& file) {
+// summary.json or parameters.json, as `read` (rundir::read_summary, rundir::read_parameters)
+// reads it from `dir`; what it throws, as a RunDirError.
+json read_json(json (*read)(const fs::path&), const fs::path& dir) {
   try {
-    return report::read_json_file(file);
+    return read(dir);
   } catch (const std::exception& e) {
     throw RunDirError(e.what());
   }
@@ -141,13 +145,14 @@ RunRecord load_run(const fs::path& dir) {
   if (!fs::is_directory(dir)) {
     throw RunDirError(fmt::format("{}: not a directory", dir.string()));
   }
-  const fs::path summary_file = dir / "summary.json", parameters_file = dir / "parameters.json";
+  const fs::path summary_file = dir / rundir::kSummaryFile;
+  const fs::path parameters_file = dir / rundir::kParametersFile;
   if (!fs::exists(summary_file)) {
-    throw RunDirError(
-        fmt::format("{}: no summary.json, so not a pierflow run directory", dir.string()));
+    throw RunDirError(fmt::format("{}: no {}, so not a pierflow run directory", dir.string(),
+                                  rundir::kSummaryFile));
   }
-  const json summary = read_json(summary_file);
-  const json parameters = read_json(parameters_file);
+  const json summary = read_json(rundir::read_summary, dir);
+  const json parameters = read_json(rundir::read_parameters, dir);
   r.build = summary.value("pierflow", json(nullptr));
   const json& site = key(summary, "site", summary_file);
   r.site_name = key(site, "name", summary_file).get<std::string>();
@@ -193,7 +198,7 @@ RunRecord load_run(const fs::path& dir) {
   read_inputs(summary, parameters, r);
 
   // Bridge data from the site file as the run read it.
-  const fs::path site_file = dir / "site.yaml";
+  const fs::path site_file = dir / rundir::kSiteFile;
   try {
     const site::Site s = site::parse_site(report::read_file(site_file), site_file.string(),
                                           site::AbsentPiers::earlier_default);
@@ -214,15 +219,15 @@ RunRecord load_run(const fs::path& dir) {
 
   // The pier series.
   if (!r.piers.empty()) {
-    r.series_file = dir / "series.csv";
+    r.series_file = dir / rundir::kSeriesFile;
     if (!fs::exists(r.series_file)) {
-      if (fs::exists(dir / "series.csv.partial")) {
-        r.series_file = dir / "series.csv.partial";
+      if (fs::exists(dir / rundir::kPartialSeriesFile)) {
+        r.series_file = dir / rundir::kPartialSeriesFile;
         r.warnings.push_back(
             "only series.csv.partial exists (the run did not finish its series): the figures "
             "cover the samples written before it stopped");
       } else {
-        throw RunDirError(fmt::format("{}: no series.csv", dir.string()));
+        throw RunDirError(fmt::format("{}: no {}", dir.string(), rundir::kSeriesFile));
       }
     }
     try {
@@ -289,7 +294,7 @@ RunRecord load_run(const fs::path& dir) {
   }
 
   // Deposit grids, in the order of their index k (five digits at least: more from k = 100000 on).
-  const fs::path deposit_dir = dir / "deposit";
+  const fs::path deposit_dir = dir / rundir::kDepositDir;
   std::vector<std::pair<unsigned long long, fs::path>> indexed;
   if (fs::is_directory(deposit_dir)) {
     const std::regex name(R"(deposit_(\d{5,18})\.csv)");
@@ -314,7 +319,7 @@ RunRecord load_run(const fs::path& dir) {
   if (r.deposits.empty()) {
     throw RunDirError(fmt::format("{}: no deposit grids", deposit_dir.string()));
   }
-  const fs::path pvd = dir / "snapshots.pvd";
+  const fs::path pvd = dir / rundir::kSnapshotsIndexFile;
   if (fs::exists(pvd)) {
     try {
       for (const report::PvdFileEntry& e : report::read_pvd_file(pvd)) {

@@ -5,6 +5,7 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/svg.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "summary_rows.hpp"
 
 namespace pierflow::pages {
@@ -676,8 +677,8 @@ void write_run_report(const assess::Assessment& a) {
       report::write_file_atomic(dir / kFiguresDir / name, *svg);
     }
   }
-  report::write_file_atomic(dir / "report.md", run_report_markdown(a));
-  report::write_file_atomic(dir / "report.html", run_report_html(a, fig));
+  report::write_file_atomic(dir / rundir::kReportMarkdownFile, run_report_markdown(a));
+  report::write_file_atomic(dir / rundir::kReportHtmlFile, run_report_html(a, fig));
 }
 
 }  // namespace pierflow::pages

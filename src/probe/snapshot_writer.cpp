@@ -1,7 +1,5 @@
 #include "pierflow/probe/snapshot_writer.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +8,7 @@
 #include <utility>
 
 #include "pierflow/report/grid.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "pierflow/sph/laws.hpp"
 
 namespace pierflow::probe {
@@ -63,7 +62,7 @@ report::PvdIndex SnapshotWriter::start_index(const sph::ParticleStore& P,
                                              bool resumed) const {
   std::vector<std::filesystem::path> parts;
   if (!boundary_selection_.empty()) {
-    const std::filesystem::path file = run_dir_ / boundary_file();
+    const std::filesystem::path file = run_dir_ / rundir::boundary_file();
     if (!resumed || !std::filesystem::exists(file)) {
       std::filesystem::create_directories(file.parent_path());
       report::VtuPoints points;
@@ -79,27 +78,15 @@ report::PvdIndex SnapshotWriter::start_index(const sph::ParticleStore& P,
       points.integers.push_back({"id", std::span<const std::uint32_t>(P.id)});
       report::write_vtu_file(file, points);
     }
-    parts.push_back(boundary_file());
+    parts.push_back(rundir::boundary_file());
   }
-  return report::PvdIndex(run_dir_ / "snapshots.pvd", std::move(written), std::move(parts));
+  return report::PvdIndex(run_dir_ / rundir::kSnapshotsIndexFile, std::move(written),
+                          std::move(parts));
 }
 
 double SnapshotWriter::last_time_s() const {
   return pvd_.entries().empty() ? std::numeric_limits<double>::quiet_NaN()
                                 : pvd_.entries().back().time_s;
-}
-
-std::filesystem::path SnapshotWriter::snapshot_file(std::size_t k) {
-  return std::filesystem::path("snapshots") / fmt::format("snapshot_{:05d}.vtu", k);
-}
-std::filesystem::path SnapshotWriter::deposit_file(std::size_t k) {
-  return std::filesystem::path("deposit") / fmt::format("deposit_{:05d}.csv", k);
-}
-std::filesystem::path SnapshotWriter::occupancy_file(std::size_t k) {
-  return std::filesystem::path("deposit") / fmt::format("occupancy_{:05d}.csv", k);
-}
-std::filesystem::path SnapshotWriter::boundary_file() {
-  return std::filesystem::path("snapshots") / "boundary.vtu";
 }
 
 report::VtuLayout SnapshotWriter::snapshot_layout(std::size_t particles) {
@@ -140,10 +127,10 @@ void SnapshotWriter::write(const sph::Solver& solver) {
   for (const std::uint32_t i : snapshot_selection_) pressure_Pa_[i] = eos.pressure(P.rho[i]);
 
   // Deposit maps first: the index then never lists a snapshot whose maps are missing.
-  std::filesystem::create_directories(run_dir_ / "deposit");
+  std::filesystem::create_directories(run_dir_ / rundir::kDepositDir);
   const DepositMaps maps = deposit_maps(P, region_, settings.dx_m, t);
-  report::write_plan_grid(run_dir_ / deposit_file(k), maps.thickness);
-  report::write_plan_grid(run_dir_ / occupancy_file(k), maps.occupancy);
+  report::write_plan_grid(run_dir_ / rundir::deposit_file(k), maps.thickness);
+  report::write_plan_grid(run_dir_ / rundir::occupancy_file(k), maps.occupancy);
 
   report::VtuPoints points;
   points.x_m = P.x;
@@ -159,7 +146,7 @@ void SnapshotWriter::write(const sph::Solver& solver) {
       {"kind", std::span(reinterpret_cast<const std::uint8_t*>(P.kind.data()), P.kind.size())});
   points.integers.push_back({"group", std::span<const std::uint16_t>(P.group)});
   points.integers.push_back({"id", std::span<const std::uint32_t>(P.id)});
-  pvd_.add_snapshot(t, snapshot_file(k), std::move(points));
+  pvd_.add_snapshot(t, rundir::snapshot_file(k), std::move(points));
 
   while (due_time_s() <= t) ++next_index_;
 }

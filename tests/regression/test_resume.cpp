@@ -21,6 +21,7 @@
 #include "checkpoint.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "run.hpp"
 
 using namespace pierflow;
@@ -123,8 +124,8 @@ TEST_F(Resume, TwiceInterruptedRunEndsAsTheUninterruptedOne) {
   const app::RunOutcome first = run_until(app::prepare_run(request_for(dir)), 137);
   ASSERT_EQ(first.status, app::RunStatus::interrupted);
   EXPECT_EQ(first.steps, 137);
-  ASSERT_TRUE(fs::exists(dir / app::kCheckpointFile));
-  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / app::kCheckpointFile);
+  ASSERT_TRUE(fs::exists(dir / rundir::kCheckpointFile));
+  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / rundir::kCheckpointFile);
   EXPECT_EQ(checkpoint.steps, 137);
   ASSERT_TRUE(checkpoint.sampler.has_value());
   EXPECT_EQ(checkpoint.sampler->position.bytes, fs::file_size(dir / "series.csv"));
@@ -134,7 +135,7 @@ TEST_F(Resume, TwiceInterruptedRunEndsAsTheUninterruptedOne) {
   EXPECT_EQ(second.steps, 420);
   const app::RunOutcome last = run_until(app::prepare_resume(dir, {}), 0);
   ASSERT_EQ(last.status, app::RunStatus::complete) << last.error;
-  EXPECT_FALSE(fs::exists(dir / app::kCheckpointFile));  // a complete run keeps none
+  EXPECT_FALSE(fs::exists(dir / rundir::kCheckpointFile));  // a complete run keeps none
   expect_same_run_directories(reference(), dir);
   // The run reports the site file it was started with, not the run directory's copy.
   EXPECT_EQ(report::read_json_file(dir / "summary.json")["site"]["file"], kSite.string());
@@ -163,7 +164,7 @@ TEST(ResumeChecks, RefusesWhatTheCheckpointCannotContinueAndDropsStaleReports) {
         << e.what();
   }
   report::write_file_atomic(dir / "series.csv", series);
-  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / app::kCheckpointFile);
+  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / rundir::kCheckpointFile);
   ASSERT_FALSE(checkpoint.snapshots.written.empty());
   const fs::path listed = checkpoint.snapshots.written.back().file, snapshot = dir / listed;
   const std::string kept = report::read_file(snapshot);
@@ -204,7 +205,7 @@ TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
   }
   // Kill soon after the first checkpoint, while the run is still going.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(dir / app::kCheckpointFile) && std::chrono::steady_clock::now() < give_up) {
+  while (!fs::exists(dir / rundir::kCheckpointFile) && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -212,7 +213,7 @@ TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
   int status = 0;
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
-  ASSERT_TRUE(fs::exists(dir / app::kCheckpointFile));
+  ASSERT_TRUE(fs::exists(dir / rundir::kCheckpointFile));
   EXPECT_TRUE(fs::exists(dir / "series.csv.partial"));
 
   EXPECT_EQ(run_program("run --resume '" + dir.string() + "' --threads 1", scratch), 0)
@@ -235,7 +236,7 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
             std::string::npos);
   // A damaged checkpoint: nothing of the run directory changes.
   ASSERT_EQ(run_program("run '" + kSite.string() + "' --duration 0.01 --out damaged", scratch), 4);
-  report::write_file_atomic(scratch / "damaged" / app::kCheckpointFile,
+  report::write_file_atomic(scratch / "damaged" / rundir::kCheckpointFile,
                             "pierflow run checkpoint 4\ngarbage that is not a checkpoint");
   const std::string summary = report::read_file(scratch / "damaged" / "summary.json");
   EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
@@ -245,7 +246,7 @@ TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   // A checkpoint of an older format: refused as such, nothing changed.
   for (const char* format : {"1", "2", "3"}) {
     report::write_file_atomic(
-        scratch / "damaged" / app::kCheckpointFile,
+        scratch / "damaged" / rundir::kCheckpointFile,
         std::string("pierflow run checkpoint ") + format + "\nstate this build does not continue");
     EXPECT_EQ(run_program("run --resume damaged", scratch), 2);
     EXPECT_NE(report::read_file(scratch / "stderr.txt")

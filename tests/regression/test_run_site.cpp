@@ -22,6 +22,7 @@
 #include "pierflow/report/grid.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/report/vtu_read.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "pierflow/scene/pier.hpp"
 #include "plan.hpp"
 #include "run.hpp"
@@ -149,9 +150,9 @@ TEST_F(TinyTank, CompletesWithTheRequiredSummary) {
   const std::size_t outputs = summary["outputs"]["snapshots"].get<std::size_t>();
   EXPECT_GE(outputs, 7u);  // t = 0, every 0.05 s, and the final state
   for (std::size_t k = 0; k < outputs; ++k) {
-    EXPECT_TRUE(fs::exists(dir / probe::SnapshotWriter::snapshot_file(k))) << k;
-    EXPECT_TRUE(fs::exists(dir / probe::SnapshotWriter::deposit_file(k))) << k;
-    EXPECT_TRUE(fs::exists(dir / probe::SnapshotWriter::occupancy_file(k))) << k;
+    EXPECT_TRUE(fs::exists(dir / rundir::snapshot_file(k))) << k;
+    EXPECT_TRUE(fs::exists(dir / rundir::deposit_file(k))) << k;
+    EXPECT_TRUE(fs::exists(dir / rundir::occupancy_file(k))) << k;
   }
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
@@ -177,17 +178,17 @@ TEST_F(TinyTank, WritesTheBoundaryOnceAndWhatThePlanEstimates) {
   const std::size_t fluid = prepared.scene.particles.count(sph::Kind::fluid);
   const std::size_t walls = prepared.scene.particles.size() - fluid - pier_particles;
   const report::VtuSnapshot last =
-      report::read_vtu_file(dir / probe::SnapshotWriter::snapshot_file(outputs - 1), {"group"});
+      report::read_vtu_file(dir / rundir::snapshot_file(outputs - 1), {"group"});
   EXPECT_EQ(last.points, fluid + pier_particles);
   for (const double g : last.point_data.at("group").values) {
     EXPECT_TRUE(g == 0.0 || g == pier_group) << g;
   }
-  const fs::path boundary = dir / probe::SnapshotWriter::boundary_file();
+  const fs::path boundary = dir / rundir::boundary_file();
   EXPECT_EQ(report::read_vtu_file(boundary, {}).points, walls);
   const assess::RunRecord record = assess::load_run(dir);
   ASSERT_EQ(record.snapshots.size(), outputs);
   for (std::size_t k = 0; k < outputs; ++k) {
-    EXPECT_EQ(record.snapshots[k].file, dir / probe::SnapshotWriter::snapshot_file(k));
+    EXPECT_EQ(record.snapshots[k].file, dir / rundir::snapshot_file(k));
   }
 
   const sph::Solver solver(prepared.scene.settings, prepared.scene.particles);
@@ -199,7 +200,7 @@ TEST_F(TinyTank, WritesTheBoundaryOnceAndWhatThePlanEstimates) {
   EXPECT_EQ(disk.snapshot_particles, fluid + pier_particles);
   EXPECT_EQ(disk.boundary_particles, walls);
   for (std::size_t k = 0; k < outputs; ++k) {
-    EXPECT_EQ(fs::file_size(dir / probe::SnapshotWriter::snapshot_file(k)), disk.snapshot_bytes());
+    EXPECT_EQ(fs::file_size(dir / rundir::snapshot_file(k)), disk.snapshot_bytes());
   }
   EXPECT_EQ(fs::file_size(boundary), disk.boundary_bytes());
   std::uintmax_t written = 0;
@@ -222,10 +223,8 @@ TEST_F(TinyTank, FinalDepositHoldsAllTheFluid) {
   const fs::path dir = one().outcome.run_dir;
   const nlohmann::json summary = report::read_json_file(dir / "summary.json");
   const std::size_t last = summary["outputs"]["snapshots"].get<std::size_t>() - 1;
-  const report::PlanGrid deposit =
-      report::read_plan_grid(dir / probe::SnapshotWriter::deposit_file(last));
-  const report::PlanGrid occupancy =
-      report::read_plan_grid(dir / probe::SnapshotWriter::occupancy_file(last));
+  const report::PlanGrid deposit = report::read_plan_grid(dir / rundir::deposit_file(last));
+  const report::PlanGrid occupancy = report::read_plan_grid(dir / rundir::occupancy_file(last));
   double volume_m3 = 0.0;
   std::size_t solid_cells = 0, wet_cells = 0;
   for (std::size_t c = 0; c < deposit.values.size(); ++c) {

@@ -14,6 +14,7 @@
 #include "checkpoint.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/csv.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "report_scratch_dir.hpp"
 
 using namespace pierflow;
@@ -89,8 +90,8 @@ TEST(RunCheckpoint, ReadsBackWhatWasWritten) {
   ScratchDir dir;
   const app::RunCheckpoint c = numbered(7);
   app::write_checkpoint(dir.path(), c);
-  expect_same(c, app::read_checkpoint(dir / app::kCheckpointFile));
-  EXPECT_EQ(dir.entries(), std::vector<std::string>{app::kCheckpointFile});
+  expect_same(c, app::read_checkpoint(dir / rundir::kCheckpointFile));
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{rundir::kCheckpointFile});
 
   app::RunCheckpoint no_piers = numbered(8);
   no_piers.sampler.reset();
@@ -99,7 +100,7 @@ TEST(RunCheckpoint, ReadsBackWhatWasWritten) {
   no_piers.request.closure = site::TurbulenceClosure::on;
   no_piers.request.artificial_viscosity_alpha.reset();
   app::write_checkpoint(dir.path(), no_piers);
-  const app::RunCheckpoint back = app::read_checkpoint(dir / app::kCheckpointFile);
+  const app::RunCheckpoint back = app::read_checkpoint(dir / rundir::kCheckpointFile);
   EXPECT_FALSE(back.sampler.has_value());
   EXPECT_FALSE(back.request.preset.has_value());
   EXPECT_EQ(back.request.dx_m, 0.025);
@@ -109,7 +110,7 @@ TEST(RunCheckpoint, ReadsBackWhatWasWritten) {
 
 TEST(RunCheckpoint, RefusesDamagedFiles) {
   ScratchDir dir;
-  const fs::path file = dir / app::kCheckpointFile;
+  const fs::path file = dir / rundir::kCheckpointFile;
   EXPECT_NE(refusal(file).find("cannot read the checkpoint"), std::string::npos) << refusal(file);
   app::write_checkpoint(dir.path(), numbered(3));
   const std::string good = report::read_file(file);
@@ -144,7 +145,7 @@ TEST(RunCheckpoint, KillWhileWritingLeavesThePreviousWhole) {
     int status = 0;
     ::waitpid(child, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status));
-    const app::RunCheckpoint back = app::read_checkpoint(dir / app::kCheckpointFile);
+    const app::RunCheckpoint back = app::read_checkpoint(dir / rundir::kCheckpointFile);
     expect_same(numbered(back.steps, 8u << 20), back);
   }
 }

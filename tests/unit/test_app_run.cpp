@@ -14,10 +14,11 @@
 #include "batch.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
+#include "pierflow/rundir/run_dir.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 #include "progress.hpp"
 #include "report_scratch_dir.hpp"
 #include "run.hpp"
-#include "run_dir_lock.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -322,7 +323,7 @@ TEST(AppRun, RefusesToReplaceACompletedRunWithoutForce) {
   EXPECT_EQ(report::read_file(dir / "summary.json"), summary);
   EXPECT_EQ(report::read_file(dir / "series.csv"), series);
   EXPECT_TRUE(fs::exists(dir / "report.html"));
-  EXPECT_TRUE(app::holds_completed_run(dir.path()));
+  EXPECT_TRUE(rundir::holds_completed_run(dir.path()));
   app::PreparedRun forced = run;
   forced.request.force = true;
   EXPECT_EQ(app::execute_run(forced, {}).status, app::RunStatus::complete);
@@ -331,7 +332,7 @@ TEST(AppRun, RefusesToReplaceACompletedRunWithoutForce) {
   app::RunControl control;
   control.stop_signal = &stop;
   EXPECT_EQ(app::execute_run(forced, control).status, app::RunStatus::interrupted);
-  EXPECT_FALSE(app::holds_completed_run(dir.path()));
+  EXPECT_FALSE(rundir::holds_completed_run(dir.path()));
   EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
 }
 
@@ -344,7 +345,7 @@ TEST(AppRun, AReplacementStoppedPartWayLeavesNoCompleteRun) {
   fs::create_directories(dir / "site.yaml");
   report::write_file_atomic(dir / "site.yaml" / "in-the-way", "a directory that stays\n");
   EXPECT_THROW(app::execute_run(run, {}), app::InputError);
-  EXPECT_FALSE(app::holds_completed_run(dir.path()));
+  EXPECT_FALSE(rundir::holds_completed_run(dir.path()));
   const nlohmann::json s = report::read_json_file(dir / "summary.json");
   EXPECT_EQ(s["run"]["complete"], false);
   EXPECT_EQ(s["run"]["stopped"], "replaced");
@@ -441,8 +442,8 @@ TEST(AppRun, OneWriterPerRunDirectory) {
   const std::string summary = report::read_file(dir / "summary.json");
   {
     // another writer holds the directory: the run is refused before it changes anything
-    const app::RunDirLock other(dir.path());
-    EXPECT_THROW(app::RunDirLock{dir.path()}, app::InputError);
+    const rundir::RunDirLock other(dir.path());
+    EXPECT_THROW(rundir::RunDirLock{dir.path()}, app::InputError);
     try {
       app::execute_run(run, {});
       ADD_FAILURE() << "ran into a locked directory";

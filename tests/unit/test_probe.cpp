@@ -14,6 +14,7 @@
 #include "pierflow/report/csv.hpp"
 #include "pierflow/report/grid.hpp"
 #include "pierflow/report/vtu_read.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "report_scratch_dir.hpp"
 
 using namespace pierflow;
@@ -261,18 +262,17 @@ TEST(SnapshotWriter, WritesSnapshotAndMapsPerInterval) {
   ASSERT_EQ(writer.count(), 2u);
   EXPECT_EQ(writer.last_time_s(), solver.time());
   for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_TRUE(std::filesystem::exists(dir.path() / probe::SnapshotWriter::snapshot_file(k)));
-    const report::PlanGrid deposit =
-        report::read_plan_grid(dir.path() / probe::SnapshotWriter::deposit_file(k));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / rundir::snapshot_file(k)));
+    const report::PlanGrid deposit = report::read_plan_grid(dir.path() / rundir::deposit_file(k));
     EXPECT_EQ(deposit.nx, 5u);
     EXPECT_EQ(deposit.ny, 3u);
     // 125 fluid particles in the 5 x 5 plan cells of 0.02 m: the first 0.1 m x 0.1 m hold them.
     double volume_m3 = 0.0;
     for (double v : deposit.values) volume_m3 += v * 0.04 * 0.04;
     EXPECT_NEAR(volume_m3, 125 * 0.02 * 0.02 * 0.02, 1e-12);
-    EXPECT_TRUE(std::filesystem::exists(dir.path() / probe::SnapshotWriter::occupancy_file(k)));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / rundir::occupancy_file(k)));
   }
-  EXPECT_EQ(probe::SnapshotWriter::snapshot_file(3), "snapshots/snapshot_00003.vtu");
+  EXPECT_EQ(rundir::snapshot_file(3), "snapshots/snapshot_00003.vtu");
 }
 
 // The floor (group 1) is written once to boundary.vtu; every snapshot holds the fluid and the
@@ -288,9 +288,9 @@ TEST(SnapshotWriter, WritesTheFixedBoundaryOnceAndTheFluidAndPiersPerSnapshot) {
   writer.emplace(dir.path(), 2e-3, region, solver, std::vector<std::uint16_t>{2});
   EXPECT_EQ(writer->snapshot_particles(), fluid + pier);
   EXPECT_EQ(writer->boundary_particles(), floor);
-  const std::filesystem::path boundary = dir.path() / probe::SnapshotWriter::boundary_file();
+  const std::filesystem::path boundary = dir.path() / rundir::boundary_file();
   ASSERT_TRUE(std::filesystem::exists(boundary));
-  EXPECT_EQ(probe::SnapshotWriter::boundary_file(), "snapshots/boundary.vtu");
+  EXPECT_EQ(rundir::boundary_file(), "snapshots/boundary.vtu");
   writer->write(solver);
   while (!writer->due(solver.time())) solver.step();
   writer->write(solver);
@@ -306,7 +306,7 @@ TEST(SnapshotWriter, WritesTheFixedBoundaryOnceAndTheFluidAndPiersPerSnapshot) {
   EXPECT_EQ(std::filesystem::file_size(boundary),
             report::vtu_file_bytes(probe::SnapshotWriter::boundary_layout(floor)));
   for (std::size_t k = 0; k < 2; ++k) {
-    const std::filesystem::path file = dir.path() / probe::SnapshotWriter::snapshot_file(k);
+    const std::filesystem::path file = dir.path() / rundir::snapshot_file(k);
     const report::VtuSnapshot snap = report::read_vtu_file(file, {"kind", "group", "pressure_Pa"});
     ASSERT_EQ(snap.points, fluid + pier);
     std::size_t fluid_seen = 0, pier_seen = 0;
@@ -324,7 +324,7 @@ TEST(SnapshotWriter, WritesTheFixedBoundaryOnceAndTheFluidAndPiersPerSnapshot) {
   ASSERT_EQ(index.size(), 4u);
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(index[2 * k].part, 0);
-    EXPECT_EQ(index[2 * k].file, dir.path() / probe::SnapshotWriter::snapshot_file(k));
+    EXPECT_EQ(index[2 * k].file, dir.path() / rundir::snapshot_file(k));
     EXPECT_EQ(index[2 * k + 1].part, 1);
     EXPECT_EQ(index[2 * k + 1].time_s, index[2 * k].time_s);
     EXPECT_EQ(index[2 * k + 1].file, boundary);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pierflow/assess/assessment.hpp"
+#include "pierflow/rundir/layout.hpp"
 
 namespace pierflow::pages {
 
@@ -31,9 +32,9 @@ std::string run_report_markdown(const assess::Assessment& a);  // links figures/
 // Writes report.html, report.md and figures/*.svg into the run directory, each atomically.
 void write_run_report(const assess::Assessment& a);
 
-// Names of what write_run_report() writes (for the run directory's list of own files).
-inline constexpr const char* kReportFiles[] = {"report.html", "report.md"};
-inline constexpr const char* kFiguresDir = "figures";
+// The folder of the figures beside a page: a run's report (pierflow/rundir/layout.hpp) and a
+// comparison alike.
+inline constexpr const char* kFiguresDir = rundir::kFiguresDir;
 
 // `compare`: one table of the key figures, the force curves overlaid, the vacuum-zone extents
 // side by side. Writes compare.html, compare.md and figures/*.svg into `out_dir`; `names`

@@ -22,7 +22,7 @@ class SnapshotWriter {
   // Output k is due at k * interval_s (k = 0, 1, ...); the first state at or after a due time is
   // written, with its own time. Each snapshot holds the fluid of `solver` (excluded fluid
   // included) and its boundary particles of `snapshot_groups`; the other boundary particles are
-  // written at once to boundary_file(). Creates `run_dir/snapshots.pvd` (empty) at once.
+  // written at once to rundir::boundary_file(). Creates `run_dir/snapshots.pvd` (empty) at once.
   SnapshotWriter(std::filesystem::path run_dir, double interval_s, PlanRegion deposit_region,
                  const sph::Solver& solver, std::vector<std::uint16_t> snapshot_groups);
 
@@ -55,13 +55,6 @@ class SnapshotWriter {
   // boundary particle is in the snapshots).
   std::size_t snapshot_particles() const { return snapshot_selection_.size(); }
   std::size_t boundary_particles() const { return boundary_selection_.size(); }
-
-  // File names of output k, relative to the run directory.
-  static std::filesystem::path snapshot_file(std::size_t k);
-  static std::filesystem::path deposit_file(std::size_t k);
-  static std::filesystem::path occupancy_file(std::size_t k);
-  // The fixed boundary, written once per run, relative to the run directory.
-  static std::filesystem::path boundary_file();
 
   // What a snapshot of `particles` particles and a boundary file of `particles` particles hold
   // (report::vtu_file_bytes gives their size).

@@ -1,4 +1,4 @@
-#include "run_dir_lock.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "run.hpp"
+#include "pierflow/rundir/input_error.hpp"
 
-namespace pierflow::app {
+namespace pierflow::rundir {
 
 RunDirLock::RunDirLock(const std::filesystem::path& dir) {
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -33,4 +33,4 @@ RunDirLock::~RunDirLock() {
   if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the lock
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::rundir

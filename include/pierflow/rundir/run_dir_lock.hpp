@@ -6,7 +6,7 @@
 // process, so a killed run leaves none behind.
 #include <filesystem>
 
-namespace pierflow::app {
+namespace pierflow::rundir {
 
 class RunDirLock {
  public:
@@ -23,4 +23,4 @@ class RunDirLock {
   int fd_ = -1;
 };
 
-}  // namespace pierflow::app
+}  // namespace pierflow::rundir
