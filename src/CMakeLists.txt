@@ -1,4 +1,4 @@
-# One static library per pipeline stage (README.md); src/app wires them into the program.
+# One static library per pipeline stage (README.md); src/app is the program, its command line.
 # src/version: the build's version and git commit, which the outputs carry.
 add_subdirectory(version)
 add_subdirectory(sph)
@@ -10,4 +10,6 @@ add_subdirectory(rundir)
 add_subdirectory(probe)
 add_subdirectory(assess)
 add_subdirectory(pages)
+add_subdirectory(study)
+add_subdirectory(driver)
 add_subdirectory(app)

@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "assess_dir.hpp"
 #include "commands.hpp"
+#include "pierflow/driver/assess_dir.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/rundir/run_dir_lock.hpp"
-#include "run.hpp"
 
 namespace pierflow::app {
 

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "batch.hpp"
 #include "commands.hpp"
+#include "pierflow/driver/batch.hpp"
 
 namespace pierflow::app {
 namespace {

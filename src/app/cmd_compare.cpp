@@ -9,8 +9,8 @@
 
 #include "commands.hpp"
 #include "pierflow/assess/assessment.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/pages/pages.hpp"
-#include "run.hpp"
 
 namespace pierflow::app {
 

@@ -13,12 +13,12 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "calibration.hpp"
-#include "guards.hpp"
+#include "pierflow/driver/guards.hpp"
+#include "pierflow/driver/progress.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/site/resolution.hpp"
-#include "plan.hpp"
-#include "progress.hpp"
-#include "run.hpp"
+#include "pierflow/study/calibration.hpp"
+#include "pierflow/study/plan.hpp"
 #include "subcommand.hpp"
 
 namespace pierflow::app {

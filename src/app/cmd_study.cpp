@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "study.hpp"
+#include "pierflow/study/study.hpp"
 #include "subcommand.hpp"
 
 namespace pierflow::app {

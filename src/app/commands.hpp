@@ -8,12 +8,11 @@
 #include <fmt/ostream.h>
 #include <CLI/CLI.hpp>
 
+#include "pierflow/driver/run.hpp"
 #include "pierflow/rundir/run_dir_lock.hpp"
-#include "run.hpp"
+#include "stages.hpp"
 
 namespace pierflow::app {
-
-using rundir::RunDirLock;
 
 void add_assess_command(CLI::App& cli, int& exit_code);
 void add_compare_command(CLI::App& cli, int& exit_code);

@@ -13,10 +13,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "pierflow/driver/progress.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/site/site_error.hpp"
 #include "pierflow/version.hpp"
-#include "progress.hpp"
-#include "run.hpp"
 #include "subcommand.hpp"
 
 namespace {

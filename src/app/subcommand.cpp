@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "pierflow/driver/run.hpp"
 #include "pierflow/site/site_error.hpp"
-#include "run.hpp"
 
 namespace pierflow::app {
 

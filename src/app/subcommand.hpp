@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stages.hpp"
+
 namespace pierflow::app {
 
 struct Subcommand {

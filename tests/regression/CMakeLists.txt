@@ -2,15 +2,15 @@
 pierflow_add_test(NAME test_scene_smoke LABEL regression SOURCES test_scene_smoke.cpp
                   LIBS pierflow_scene pierflow_sph)
 
-# The run of one site through app::run_site() and through the `pierflow` program.
+# The run of one site through driver::run_site() and through the `pierflow` program.
 pierflow_add_test(NAME test_run_site LABEL regression SOURCES test_run_site.cpp
-                  LIBS pierflow_run TIMEOUT 300)
+                  LIBS pierflow_driver TIMEOUT 300)
 target_compile_definitions(test_run_site PRIVATE PIERFLOW_BINARY="$<TARGET_FILE:pierflow>")
 add_dependencies(test_run_site pierflow)
 
 # Checkpoints and --resume: interrupted and killed runs end as the uninterrupted one.
 pierflow_add_test(NAME test_resume LABEL regression SOURCES test_resume.cpp
-                  LIBS pierflow_run TIMEOUT 300)
+                  LIBS pierflow_driver TIMEOUT 300)
 target_compile_definitions(test_resume PRIVATE PIERFLOW_BINARY="$<TARGET_FILE:pierflow>")
 add_dependencies(test_resume pierflow)
 # `pierflow study` and `pierflow plan` through the program.
@@ -29,4 +29,4 @@ add_dependencies(test_assess_run pierflow)
 
 # The study's case 1 and case 4 flumes at the quick preset: the static-load ordering.
 pierflow_add_test(NAME test_study_flows LABEL regression SOURCES test_study_flows.cpp
-                  LIBS pierflow_run TIMEOUT 600)
+                  LIBS pierflow_driver TIMEOUT 600)

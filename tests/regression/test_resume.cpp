@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "../unit/report_scratch_dir.hpp"
-#include "checkpoint.hpp"
+#include "pierflow/driver/checkpoint.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/rundir/layout.hpp"
-#include "run.hpp"
 
 using namespace pierflow;
 namespace fs = std::filesystem;
@@ -32,8 +32,8 @@ namespace {
 const fs::path kSite = fs::path(PIERFLOW_SOURCE_DIR) / "tests/regression/data/tiny-tank.yaml";
 constexpr double kDuration_s = 0.3;  // about 810 steps
 
-app::RunRequest request_for(const fs::path& out) {
-  app::RunRequest request;
+driver::RunRequest request_for(const fs::path& out) {
+  driver::RunRequest request;
   request.site_file = kSite;
   request.duration_s = kDuration_s;
   request.threads = 1;
@@ -42,14 +42,14 @@ app::RunRequest request_for(const fs::path& out) {
 }
 
 // Runs the prepared run, asking it to stop (as SIGINT would) after step `stop_at` (0: never).
-app::RunOutcome run_until(const app::PreparedRun& prepared, long stop_at) {
+driver::RunOutcome run_until(const driver::PreparedRun& prepared, long stop_at) {
   std::atomic<int> stop{0};
-  app::RunControl control;
+  driver::RunControl control;
   control.stop_signal = &stop;
   control.observer = [&](const sph::Solver& solver) {
     if (solver.steps() == stop_at) stop.store(SIGINT);
   };
-  return app::execute_run(prepared, control);
+  return driver::execute_run(prepared, control);
 }
 
 // summary.json without the wall-clock fields.
@@ -94,8 +94,8 @@ class Resume : public ::testing::Test {
           fs::temp_directory_path() / ("pierflow-resume-reference-" + std::to_string(::getpid()));
       fs::remove_all(root_);
       // Named `run` like the resumed ones: the report names its run directory.
-      const app::RunOutcome outcome = run_until(app::prepare_run(request_for(root_ / "run")), 0);
-      EXPECT_EQ(outcome.status, app::RunStatus::complete) << outcome.error;
+      const driver::RunOutcome outcome = run_until(driver::prepare_run(request_for(root_ / "run")), 0);
+      EXPECT_EQ(outcome.status, driver::RunStatus::complete) << outcome.error;
       EXPECT_GT(outcome.steps, 600);
     }
     static const fs::path dir = root_ / "run";
@@ -121,20 +121,20 @@ int run_program(const std::string& arguments, const report::test::ScratchDir& di
 TEST_F(Resume, TwiceInterruptedRunEndsAsTheUninterruptedOne) {
   report::test::ScratchDir scratch;
   const fs::path dir = scratch / "run";
-  const app::RunOutcome first = run_until(app::prepare_run(request_for(dir)), 137);
-  ASSERT_EQ(first.status, app::RunStatus::interrupted);
+  const driver::RunOutcome first = run_until(driver::prepare_run(request_for(dir)), 137);
+  ASSERT_EQ(first.status, driver::RunStatus::interrupted);
   EXPECT_EQ(first.steps, 137);
   ASSERT_TRUE(fs::exists(dir / rundir::kCheckpointFile));
-  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / rundir::kCheckpointFile);
+  const driver::RunCheckpoint checkpoint = driver::read_checkpoint(dir / rundir::kCheckpointFile);
   EXPECT_EQ(checkpoint.steps, 137);
   ASSERT_TRUE(checkpoint.sampler.has_value());
   EXPECT_EQ(checkpoint.sampler->position.bytes, fs::file_size(dir / "series.csv"));
 
-  const app::RunOutcome second = run_until(app::prepare_resume(dir, {}), 420);
-  ASSERT_EQ(second.status, app::RunStatus::interrupted) << second.error;
+  const driver::RunOutcome second = run_until(driver::prepare_resume(dir, {}), 420);
+  ASSERT_EQ(second.status, driver::RunStatus::interrupted) << second.error;
   EXPECT_EQ(second.steps, 420);
-  const app::RunOutcome last = run_until(app::prepare_resume(dir, {}), 0);
-  ASSERT_EQ(last.status, app::RunStatus::complete) << last.error;
+  const driver::RunOutcome last = run_until(driver::prepare_resume(dir, {}), 0);
+  ASSERT_EQ(last.status, driver::RunStatus::complete) << last.error;
   EXPECT_FALSE(fs::exists(dir / rundir::kCheckpointFile));  // a complete run keeps none
   expect_same_run_directories(reference(), dir);
   // The run reports the site file it was started with, not the run directory's copy.
@@ -147,32 +147,32 @@ TEST_F(Resume, TwiceInterruptedRunEndsAsTheUninterruptedOne) {
 TEST(ResumeChecks, RefusesWhatTheCheckpointCannotContinueAndDropsStaleReports) {
   report::test::ScratchDir scratch;
   const fs::path dir = scratch / "run";
-  ASSERT_EQ(run_until(app::prepare_run(request_for(dir)), 137).status, app::RunStatus::interrupted);
+  ASSERT_EQ(run_until(driver::prepare_run(request_for(dir)), 137).status, driver::RunStatus::interrupted);
   const std::string series = report::read_file(dir / "series.csv");
   const std::string summary = report::read_file(dir / "summary.json");
   report::write_file_atomic(dir / "series.csv", series.substr(0, series.size() / 2));
-  EXPECT_THROW(app::prepare_resume(dir, {}), app::InputError);
+  EXPECT_THROW(driver::prepare_resume(dir, {}), driver::InputError);
   // a series whose columns are not those this pierflow writes (an older format)
   std::string other = series;
   other.replace(other.find(",face_F_N,"), 10, ",face_X_N,");
   report::write_file_atomic(dir / "series.csv", other);
   try {
-    app::prepare_resume(dir, {});
+    driver::prepare_resume(dir, {});
     ADD_FAILURE() << "resumed a series of other columns";
-  } catch (const app::InputError& e) {
+  } catch (const driver::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("are not those of series format 2"), std::string::npos)
         << e.what();
   }
   report::write_file_atomic(dir / "series.csv", series);
-  const app::RunCheckpoint checkpoint = app::read_checkpoint(dir / rundir::kCheckpointFile);
+  const driver::RunCheckpoint checkpoint = driver::read_checkpoint(dir / rundir::kCheckpointFile);
   ASSERT_FALSE(checkpoint.snapshots.written.empty());
   const fs::path listed = checkpoint.snapshots.written.back().file, snapshot = dir / listed;
   const std::string kept = report::read_file(snapshot);
   fs::remove(snapshot);
   try {
-    app::prepare_resume(dir, {});
+    driver::prepare_resume(dir, {});
     ADD_FAILURE() << "resumed without a snapshot the checkpoint lists";
-  } catch (const app::InputError& e) {
+  } catch (const driver::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(listed.string() + ", which is missing"), std::string::npos)
         << e.what();
   }
@@ -181,7 +181,7 @@ TEST(ResumeChecks, RefusesWhatTheCheckpointCannotContinueAndDropsStaleReports) {
   EXPECT_EQ(report::read_file(dir / "series.csv"), series);
   // an assessment of the stopped run, then the run goes on and stops again
   report::write_file_atomic(dir / "report.html", "of the run stopped at step 137");
-  ASSERT_EQ(run_until(app::prepare_resume(dir, {}), 300).status, app::RunStatus::interrupted);
+  ASSERT_EQ(run_until(driver::prepare_resume(dir, {}), 300).status, driver::RunStatus::interrupted);
   EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 

@@ -1,4 +1,4 @@
-// End-to-end runs of a tiny tank with one pier (data/tiny-tank.yaml) through app::run_site and
+// End-to-end runs of a tiny tank with one pier (data/tiny-tank.yaml) through driver::run_site and
 // through the `pierflow` program: the invariants of a running simulation, the pier series, the
 // run directory, thread-count independence, and the outcomes of an interrupted, an unstable and a
 // rejected run.
@@ -16,6 +16,7 @@
 
 #include "../unit/report_scratch_dir.hpp"
 #include "pierflow/assess/assessment.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/csv.hpp"
@@ -24,8 +25,7 @@
 #include "pierflow/report/vtu_read.hpp"
 #include "pierflow/rundir/layout.hpp"
 #include "pierflow/scene/pier.hpp"
-#include "plan.hpp"
-#include "run.hpp"
+#include "pierflow/study/plan.hpp"
 
 using namespace pierflow;
 namespace fs = std::filesystem;
@@ -44,12 +44,12 @@ struct Invariants {
 };
 
 struct CheckedRun {
-  app::RunOutcome outcome;
+  driver::RunOutcome outcome;
   Invariants seen;
 };
 
-app::RunRequest request_for(const fs::path& out, int threads) {
-  app::RunRequest request;
+driver::RunRequest request_for(const fs::path& out, int threads) {
+  driver::RunRequest request;
   request.site_file = kSite;
   request.duration_s = kDuration_s;
   request.threads = threads;
@@ -58,10 +58,10 @@ app::RunRequest request_for(const fs::path& out, int threads) {
 }
 
 CheckedRun run_checked(const fs::path& out, int threads) {
-  const app::PreparedRun prepared = app::prepare_run(request_for(out, threads));
+  const driver::PreparedRun prepared = driver::prepare_run(request_for(out, threads));
   CheckedRun run;
   run.seen.fluid_initial = prepared.scene.particles.count(sph::Kind::fluid);
-  app::RunControl control;
+  driver::RunControl control;
   control.observer = [&](const sph::Solver& solver) {
     const sph::ParticleStore& P = solver.particles();
     std::size_t fluid = 0;
@@ -80,7 +80,7 @@ CheckedRun run_checked(const fs::path& out, int threads) {
       ++run.seen.fluid_count_changes;
     }
   };
-  run.outcome = app::execute_run(prepared, control);
+  run.outcome = driver::execute_run(prepared, control);
   return run;
 }
 
@@ -112,7 +112,7 @@ class TinyTank : public ::testing::Test {
 }  // namespace
 
 TEST_F(TinyTank, CompletesWithTheRequiredSummary) {
-  ASSERT_EQ(one().outcome.status, app::RunStatus::complete) << one().outcome.error;
+  ASSERT_EQ(one().outcome.status, driver::RunStatus::complete) << one().outcome.error;
   const fs::path dir = one().outcome.run_dir;
   const nlohmann::json summary = report::read_json_file(dir / "summary.json");
   for (const char* key : {"material", "run", "effects", "pass_times_s"}) {
@@ -164,9 +164,9 @@ TEST_F(TinyTank, CompletesWithTheRequiredSummary) {
 // a snapshot. What the run wrote is what the plan estimated: the VTU files to the byte, the
 // whole directory within 15 % (docs/running.md, "Disk").
 TEST_F(TinyTank, WritesTheBoundaryOnceAndWhatThePlanEstimates) {
-  ASSERT_EQ(one().outcome.status, app::RunStatus::complete) << one().outcome.error;
+  ASSERT_EQ(one().outcome.status, driver::RunStatus::complete) << one().outcome.error;
   const fs::path dir = one().outcome.run_dir;
-  const app::PreparedRun prepared = app::prepare_run(request_for(dir, 1));
+  const driver::PreparedRun prepared = driver::prepare_run(request_for(dir, 1));
   const nlohmann::json summary = report::read_json_file(dir / "summary.json");
   const std::size_t outputs = summary["outputs"]["snapshots"].get<std::size_t>();
   EXPECT_EQ(summary["outputs"]["snapshots_boundary"], "snapshots/boundary.vtu");
@@ -192,8 +192,8 @@ TEST_F(TinyTank, WritesTheBoundaryOnceAndWhatThePlanEstimates) {
   }
 
   const sph::Solver solver(prepared.scene.settings, prepared.scene.particles);
-  const app::DiskEstimate disk =
-      app::plan_run(prepared.scene, solver, kDuration_s, prepared.site.simulation.output_interval_s,
+  const study::DiskEstimate disk =
+      study::plan_run(prepared.scene, solver, kDuration_s, prepared.site.simulation.output_interval_s,
                     std::nullopt)
           .disk;
   EXPECT_EQ(disk.snapshots, outputs);
@@ -286,7 +286,7 @@ TEST_F(TinyTank, PierForceIsZeroBeforeTheFrontAndStreamwiseAfter) {
 }
 
 TEST_F(TinyTank, SeriesIsIdenticalForOneAndTwoThreads) {
-  ASSERT_EQ(two().outcome.status, app::RunStatus::complete) << two().outcome.error;
+  ASSERT_EQ(two().outcome.status, driver::RunStatus::complete) << two().outcome.error;
   EXPECT_EQ(two().outcome.steps, one().outcome.steps);
   EXPECT_EQ(report::read_file(two().outcome.run_dir / "series.csv"),
             report::read_file(one().outcome.run_dir / "series.csv"));
@@ -296,16 +296,16 @@ TEST_F(TinyTank, SeriesIsIdenticalForOneAndTwoThreads) {
 
 TEST(RunSite, InterruptedRunKeepsWhatItWroteAndSaysSo) {
   report::test::ScratchDir scratch;
-  const app::PreparedRun prepared = app::prepare_run(request_for(scratch / "run", 1));
+  const driver::PreparedRun prepared = driver::prepare_run(request_for(scratch / "run", 1));
   std::atomic<int> stop{0};
-  app::RunControl control;
+  driver::RunControl control;
   control.stop_signal = &stop;
   control.observer = [&](const sph::Solver& solver) {
     if (solver.steps() == 30) stop.store(2);
   };
-  const app::RunOutcome outcome = app::execute_run(prepared, control);
-  EXPECT_EQ(outcome.status, app::RunStatus::interrupted);
-  EXPECT_EQ(app::exit_code(outcome.status), 130);
+  const driver::RunOutcome outcome = driver::execute_run(prepared, control);
+  EXPECT_EQ(outcome.status, driver::RunStatus::interrupted);
+  EXPECT_EQ(driver::exit_code(outcome.status), 130);
   EXPECT_EQ(outcome.steps, 30);
   const nlohmann::json summary = report::read_json_file(outcome.summary_path);
   EXPECT_EQ(summary["run"]["complete"], false);
@@ -318,12 +318,12 @@ TEST(RunSite, InterruptedRunKeepsWhatItWroteAndSaysSo) {
 
 TEST(RunSite, InstabilityStopsWithItsMessage) {
   report::test::ScratchDir scratch;
-  app::PreparedRun prepared = app::prepare_run(request_for(scratch / "run", 1));
+  driver::PreparedRun prepared = driver::prepare_run(request_for(scratch / "run", 1));
   // A health check no weakly compressible step can pass: the first density change fails it.
   prepared.scene.settings.max_density_deviation = 1e-12;
-  const app::RunOutcome outcome = app::execute_run(prepared, {});
-  EXPECT_EQ(outcome.status, app::RunStatus::unstable);
-  EXPECT_EQ(app::exit_code(outcome.status), 3);
+  const driver::RunOutcome outcome = driver::execute_run(prepared, {});
+  EXPECT_EQ(outcome.status, driver::RunStatus::unstable);
+  EXPECT_EQ(driver::exit_code(outcome.status), 3);
   EXPECT_NE(outcome.error.find("numerical instability"), std::string::npos) << outcome.error;
   const nlohmann::json summary = report::read_json_file(outcome.summary_path);
   EXPECT_EQ(summary["run"]["complete"], false);

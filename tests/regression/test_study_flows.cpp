@@ -1,5 +1,5 @@
 // The study's low-viscous and viscous flumes (sites/flume-case1.yaml, sites/flume-case4.yaml) at
-// the quick preset, 10 s each, through app::prepare_run and app::execute_run: the viscous
+// the quick preset, 10 s each, through driver::prepare_run and driver::execute_run: the viscous
 // debris comes to rest against the pier and loads it far more than the low-viscous debris, which
 // mostly runs past (docs/assessment.md, the four flows); the viscous deposit passes the settle
 // test firmly enough that rounding cannot change the verdict.
@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "pierflow/driver/run.hpp"
 #include "pierflow/report/atomic_file.hpp"
-#include "run.hpp"
 
 using namespace pierflow;
 namespace fs = std::filesystem;
@@ -29,12 +29,12 @@ struct Loads {
 };
 
 Loads run_quick(const std::string& site, const fs::path& root) {
-  app::RunRequest request;
+  driver::RunRequest request;
   request.site_file = fs::path(PIERFLOW_SOURCE_DIR) / "sites" / (site + ".yaml");
   request.preset = site::Preset::quick;
   request.out_dir = root / site;
-  const app::RunOutcome outcome = app::execute_run(app::prepare_run(request), {});
-  EXPECT_EQ(outcome.status, app::RunStatus::complete) << site << ": " << outcome.error;
+  const driver::RunOutcome outcome = driver::execute_run(driver::prepare_run(request), {});
+  EXPECT_EQ(outcome.status, driver::RunStatus::complete) << site << ": " << outcome.error;
   const nlohmann::json summary =
       nlohmann::json::parse(report::read_file(*request.out_dir / "summary.json"));
   const nlohmann::json& L = summary.at("loads");

@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "checkpoint.hpp"
+#include "pierflow/driver/checkpoint.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/csv.hpp"
 #include "pierflow/rundir/layout.hpp"
@@ -24,8 +24,8 @@ using report::test::ScratchDir;
 namespace {
 
 // A checkpoint whose every part is derived from `n`, so that a read-back one tells which it was.
-app::RunCheckpoint numbered(long n, std::size_t state_bytes = 4096) {
-  app::RunCheckpoint c;
+driver::RunCheckpoint numbered(long n, std::size_t state_bytes = 4096) {
+  driver::RunCheckpoint c;
   c.request.site_file = "sites/flume-case4.yaml";
   c.request.preset = site::Preset::quick;
   c.request.duration_s = 0.5;
@@ -48,7 +48,7 @@ app::RunCheckpoint numbered(long n, std::size_t state_bytes = 4096) {
   return c;
 }
 
-void expect_same(const app::RunCheckpoint& a, const app::RunCheckpoint& b) {
+void expect_same(const driver::RunCheckpoint& a, const driver::RunCheckpoint& b) {
   EXPECT_EQ(a.request.site_file, b.request.site_file);
   EXPECT_EQ(a.request.preset, b.request.preset);
   EXPECT_EQ(a.request.dx_m, b.request.dx_m);
@@ -77,8 +77,8 @@ void expect_same(const app::RunCheckpoint& a, const app::RunCheckpoint& b) {
 
 std::string refusal(const fs::path& file) {
   try {
-    app::read_checkpoint(file);
-  } catch (const app::InputError& e) {
+    driver::read_checkpoint(file);
+  } catch (const driver::InputError& e) {
     return e.what();
   }
   return "accepted";
@@ -88,19 +88,19 @@ std::string refusal(const fs::path& file) {
 
 TEST(RunCheckpoint, ReadsBackWhatWasWritten) {
   ScratchDir dir;
-  const app::RunCheckpoint c = numbered(7);
-  app::write_checkpoint(dir.path(), c);
-  expect_same(c, app::read_checkpoint(dir / rundir::kCheckpointFile));
+  const driver::RunCheckpoint c = numbered(7);
+  driver::write_checkpoint(dir.path(), c);
+  expect_same(c, driver::read_checkpoint(dir / rundir::kCheckpointFile));
   EXPECT_EQ(dir.entries(), std::vector<std::string>{rundir::kCheckpointFile});
 
-  app::RunCheckpoint no_piers = numbered(8);
+  driver::RunCheckpoint no_piers = numbered(8);
   no_piers.sampler.reset();
   no_piers.request.preset.reset();
   no_piers.request.dx_m = 0.025;
   no_piers.request.closure = site::TurbulenceClosure::on;
   no_piers.request.artificial_viscosity_alpha.reset();
-  app::write_checkpoint(dir.path(), no_piers);
-  const app::RunCheckpoint back = app::read_checkpoint(dir / rundir::kCheckpointFile);
+  driver::write_checkpoint(dir.path(), no_piers);
+  const driver::RunCheckpoint back = driver::read_checkpoint(dir / rundir::kCheckpointFile);
   EXPECT_FALSE(back.sampler.has_value());
   EXPECT_FALSE(back.request.preset.has_value());
   EXPECT_EQ(back.request.dx_m, 0.025);
@@ -112,7 +112,7 @@ TEST(RunCheckpoint, RefusesDamagedFiles) {
   ScratchDir dir;
   const fs::path file = dir / rundir::kCheckpointFile;
   EXPECT_NE(refusal(file).find("cannot read the checkpoint"), std::string::npos) << refusal(file);
-  app::write_checkpoint(dir.path(), numbered(3));
+  driver::write_checkpoint(dir.path(), numbered(3));
   const std::string good = report::read_file(file);
 
   std::string flipped = good;
@@ -134,18 +134,18 @@ TEST(RunCheckpoint, RefusesDamagedFiles) {
 TEST(RunCheckpoint, KillWhileWritingLeavesThePreviousWhole) {
   for (int attempt = 0; attempt < 3; ++attempt) {
     ScratchDir dir;
-    app::write_checkpoint(dir.path(), numbered(0, 8u << 20));
+    driver::write_checkpoint(dir.path(), numbered(0, 8u << 20));
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      for (long n = 1;; ++n) app::write_checkpoint(dir.path(), numbered(n, 8u << 20));
+      for (long n = 1;; ++n) driver::write_checkpoint(dir.path(), numbered(n, 8u << 20));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(150 + 70 * attempt));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status));
-    const app::RunCheckpoint back = app::read_checkpoint(dir / rundir::kCheckpointFile);
+    const driver::RunCheckpoint back = driver::read_checkpoint(dir / rundir::kCheckpointFile);
     expect_same(numbered(back.steps, 8u << 20), back);
   }
 }

@@ -9,18 +9,19 @@
 #include <sstream>
 #include <string>
 
-#include "batch.hpp"
-#include "calibration.hpp"
-#include "guards.hpp"
+#include "pierflow/driver/batch.hpp"
+#include "pierflow/driver/guards.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
-#include "plan.hpp"
+#include "pierflow/study/calibration.hpp"
+#include "pierflow/study/plan.hpp"
+#include "pierflow/study/study.hpp"
 #include "report_scratch_dir.hpp"
-#include "run.hpp"
-#include "study.hpp"
 
 using namespace pierflow;
-using namespace pierflow::app;
+using namespace pierflow::driver;
+using namespace pierflow::study;
 namespace fs = std::filesystem;
 using report::test::ScratchDir;
 

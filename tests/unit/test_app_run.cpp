@@ -11,14 +11,14 @@
 #include <sstream>
 #include <thread>
 
-#include "batch.hpp"
+#include "pierflow/driver/batch.hpp"
+#include "pierflow/driver/progress.hpp"
+#include "pierflow/driver/run.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/rundir/run_dir.hpp"
 #include "pierflow/rundir/run_dir_lock.hpp"
-#include "progress.hpp"
 #include "report_scratch_dir.hpp"
-#include "run.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -30,8 +30,8 @@ namespace {
 
 const fs::path kSite = fs::path(PIERFLOW_SOURCE_DIR) / "tests/regression/data/tiny-tank.yaml";
 
-app::RunRequest tiny_tank() {
-  app::RunRequest request;
+driver::RunRequest tiny_tank() {
+  driver::RunRequest request;
   request.site_file = kSite;
   return request;
 }
@@ -39,13 +39,13 @@ app::RunRequest tiny_tank() {
 // The tiny tank prepared for 0.002 s into `dir`, and run there once (complete, and not
 // assessed: the flow is far from the pier). The run returned replaces a completed run when
 // `force` is given.
-app::PreparedRun completed_short_run(const fs::path& dir, bool force = true) {
-  app::RunRequest request = tiny_tank();
+driver::PreparedRun completed_short_run(const fs::path& dir, bool force = true) {
+  driver::RunRequest request = tiny_tank();
   request.out_dir = dir;
   request.duration_s = 0.002;
-  app::PreparedRun run = app::prepare_run(request);
-  const app::RunOutcome first = app::execute_run(run, {});
-  EXPECT_EQ(first.status, app::RunStatus::complete);
+  driver::PreparedRun run = driver::prepare_run(request);
+  const driver::RunOutcome first = driver::execute_run(run, {});
+  EXPECT_EQ(first.status, driver::RunStatus::complete);
   EXPECT_EQ(first.verdict, assess::Outcome::not_assessed);
   run.request.force = force;
   return run;
@@ -54,41 +54,41 @@ app::PreparedRun completed_short_run(const fs::path& dir, bool force = true) {
 }  // namespace
 
 TEST(AppRun, ExitCodes) {
-  EXPECT_EQ(app::exit_code(app::RunStatus::complete), 0);
-  EXPECT_EQ(app::exit_code(app::RunStatus::failed), 1);
-  EXPECT_EQ(app::exit_code(app::RunStatus::unstable), 3);
-  EXPECT_EQ(app::exit_code(app::RunStatus::interrupted), 130);
-  EXPECT_EQ(app::kExitBadInput, 2);
+  EXPECT_EQ(driver::exit_code(driver::RunStatus::complete), 0);
+  EXPECT_EQ(driver::exit_code(driver::RunStatus::failed), 1);
+  EXPECT_EQ(driver::exit_code(driver::RunStatus::unstable), 3);
+  EXPECT_EQ(driver::exit_code(driver::RunStatus::interrupted), 130);
+  EXPECT_EQ(driver::kExitBadInput, 2);
   // A completed run is judged by its verdict: not assessed is a code of its own.
-  app::RunOutcome o;
-  o.status = app::RunStatus::complete;
-  EXPECT_EQ(app::exit_code(o), 0);  // a scene without piers
+  driver::RunOutcome o;
+  o.status = driver::RunStatus::complete;
+  EXPECT_EQ(driver::exit_code(o), 0);  // a scene without piers
   for (const auto outcome : {assess::Outcome::pass, assess::Outcome::fail}) {
     o.verdict = outcome;
-    EXPECT_EQ(app::exit_code(o), 0);
+    EXPECT_EQ(driver::exit_code(o), 0);
   }
   o.verdict = assess::Outcome::not_assessed;
-  EXPECT_EQ(app::exit_code(o), 4);
-  EXPECT_EQ(app::kExitNotAssessed, 4);
-  o.status = app::RunStatus::interrupted;
-  EXPECT_EQ(app::exit_code(o), 130);
+  EXPECT_EQ(driver::exit_code(o), 4);
+  EXPECT_EQ(driver::kExitNotAssessed, 4);
+  o.status = driver::RunStatus::interrupted;
+  EXPECT_EQ(driver::exit_code(o), 130);
 }
 
 TEST(AppRun, FormatsDurations) {
-  EXPECT_EQ(app::format_duration(38.4), "38s");
-  EXPECT_EQ(app::format_duration(252.0), "4m12s");
-  EXPECT_EQ(app::format_duration(3720.0), "1h02m");
-  EXPECT_EQ(app::format_duration(std::numeric_limits<double>::quiet_NaN()), "?");
+  EXPECT_EQ(driver::format_duration(38.4), "38s");
+  EXPECT_EQ(driver::format_duration(252.0), "4m12s");
+  EXPECT_EQ(driver::format_duration(3720.0), "1h02m");
+  EXPECT_EQ(driver::format_duration(std::numeric_limits<double>::quiet_NaN()), "?");
 }
 
 TEST(AppRun, ProgressCountsThisSessionOnly) {
-  const app::PreparedRun run = app::prepare_run(tiny_tank());
+  const driver::PreparedRun run = driver::prepare_run(tiny_tank());
   sph::Solver solver(run.scene.settings, run.scene.particles);
   for (int k = 0; k < 5; ++k) solver.step();
   // a session that starts here (as a resumed run does) has simulated nothing yet: no ETA, and
   // no rate from the earlier steps
   std::ostringstream out;
-  app::ProgressReporter progress(&out, app::ProgressStyle::lines, 0.3, solver.time(),
+  driver::ProgressReporter progress(&out, driver::ProgressStyle::lines, 0.3, solver.time(),
                                  solver.steps());
   progress.finish(solver);
   EXPECT_NE(out.str().find("step 5 "), std::string::npos) << out.str();
@@ -100,7 +100,7 @@ TEST(AppRun, ProgressCountsThisSessionOnly) {
 TEST(AppRun, StageProgressShowsLongTasksOnly) {
   std::ostringstream out;
   {
-    app::StageProgress stages(&out);
+    driver::StageProgress stages(&out);
     stages.begin("building the scene");
     stages.stage("piers");
     stages.end();
@@ -110,7 +110,7 @@ TEST(AppRun, StageProgressShowsLongTasksOnly) {
   EXPECT_TRUE(out.str().ends_with("\r\x1b[K")) << out.str();  // wiped
   out.str("");
   {
-    app::StageProgress stages(&out);
+    driver::StageProgress stages(&out);
     stages.begin("setting up the solver");
     std::this_thread::sleep_for(std::chrono::milliseconds(1100));
     stages.end();
@@ -119,14 +119,14 @@ TEST(AppRun, StageProgressShowsLongTasksOnly) {
   EXPECT_NE(out.str().find("\rsetting up the solver: done in 1s\x1b[K\n"), std::string::npos)
       << out.str();
   EXPECT_TRUE(out.str().ends_with("a task an error ends ...\x1b[K\r\x1b[K")) << out.str();
-  app::StageProgress silent(nullptr);
+  driver::StageProgress silent(nullptr);
   silent.begin("nothing");
   silent.stage("at all");
   silent.end();
 }
 
 TEST(AppRun, SiteSpacingNamesTheRunDirectory) {
-  const app::PreparedRun run = app::prepare_run(tiny_tank());
+  const driver::PreparedRun run = driver::prepare_run(tiny_tank());
   EXPECT_EQ(run.resolution_label, "dx0.02");
   EXPECT_EQ(run.run_dir, fs::path("runs") / "tiny-tank-dx0.02");
   EXPECT_EQ(run.scene.settings.dx_m, 0.02);
@@ -135,9 +135,9 @@ TEST(AppRun, SiteSpacingNamesTheRunDirectory) {
 }
 
 TEST(AppRun, PresetThenSpacingOverrideTheSite) {
-  app::RunRequest request = tiny_tank();
+  driver::RunRequest request = tiny_tank();
   request.preset = site::Preset::standard;
-  const app::PreparedRun preset = app::prepare_run(request);
+  const driver::PreparedRun preset = driver::prepare_run(request);
   EXPECT_EQ(preset.resolution_label, "standard");
   EXPECT_EQ(preset.run_dir, fs::path("runs") / "tiny-tank-standard");
   EXPECT_TRUE(preset.site.simulation.dx_from_preset);
@@ -145,7 +145,7 @@ TEST(AppRun, PresetThenSpacingOverrideTheSite) {
   request.dx_m = 0.015;
   request.duration_s = 0.02;
   request.out_dir = "elsewhere";
-  const app::PreparedRun spacing = app::prepare_run(request);
+  const driver::PreparedRun spacing = driver::prepare_run(request);
   EXPECT_EQ(spacing.resolution_label, "dx0.015");
   EXPECT_EQ(spacing.scene.settings.dx_m, 0.015);
   EXPECT_EQ(spacing.run_dir, fs::path("elsewhere"));
@@ -157,12 +157,12 @@ TEST(AppRun, PresetThenSpacingOverrideTheSite) {
 // The resolution guard applies to a spacing from the command line: the tiny tank's 0.06 m pier
 // needs 3 spacings (h_over_dx = 1.3), so 0.02 m is the largest spacing accepted.
 TEST(AppRun, RefusesASpacingTooCoarseForThePier) {
-  app::RunRequest request = tiny_tank();
+  driver::RunRequest request = tiny_tank();
   request.dx_m = 0.025;
   try {
-    app::prepare_run(request);
+    driver::prepare_run(request);
     ADD_FAILURE() << "dx = 0.025 m accepted";
-  } catch (const app::InputError& e) {
+  } catch (const driver::InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               "--dx 0.025: the spacing is too coarse for site tiny-tank:\n"
               "  piers[0]: the pier diameter 0.06 m spans only 2.4 particle spacings; at least 3 "
@@ -170,14 +170,14 @@ TEST(AppRun, RefusesASpacingTooCoarseForThePier) {
               "the largest spacing accepted is 0.02 m");
   }
   request.dx_m = 0.02;
-  EXPECT_NO_THROW(app::prepare_run(request));
+  EXPECT_NO_THROW(driver::prepare_run(request));
 
   request = tiny_tank();
   request.preset = site::Preset::quick;
   try {
-    app::prepare_run(request);
+    driver::prepare_run(request);
     ADD_FAILURE() << "preset quick accepted";
-  } catch (const app::InputError& e) {
+  } catch (const driver::InputError& e) {
     const std::string text = e.what();
     EXPECT_EQ(text.rfind("--preset quick (dx = 0.04 m): the spacing is too coarse", 0), 0) << text;
     // The column height 0.15 m needs 2 h/dx + 1 = 3.6 layers: 10.4 spacings of 0.04 m would do.
@@ -187,21 +187,21 @@ TEST(AppRun, RefusesASpacingTooCoarseForThePier) {
   // A spacing so fine that the particle limit is passed.
   request = tiny_tank();
   request.dx_m = 0.0005;
-  EXPECT_THROW(app::prepare_run(request), app::InputError);
+  EXPECT_THROW(driver::prepare_run(request), driver::InputError);
 }
 
 TEST(AppRun, RejectsBadOptions) {
   for (double dx : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN(), 11.0}) {
-    app::RunRequest request = tiny_tank();
+    driver::RunRequest request = tiny_tank();
     request.dx_m = dx;
-    EXPECT_THROW(app::prepare_run(request), app::InputError) << dx;
+    EXPECT_THROW(driver::prepare_run(request), driver::InputError) << dx;
   }
-  app::RunRequest request = tiny_tank();
+  driver::RunRequest request = tiny_tank();
   request.duration_s = 0.0;
-  EXPECT_THROW(app::prepare_run(request), app::InputError);
+  EXPECT_THROW(driver::prepare_run(request), driver::InputError);
   request = tiny_tank();
   request.site_file = fs::path(PIERFLOW_SOURCE_DIR) / "tests/fixtures/sites/negative-size.yaml";
-  EXPECT_THROW(app::prepare_run(request), site::SiteError);
+  EXPECT_THROW(driver::prepare_run(request), site::SiteError);
 }
 
 // --closure and --artificial-viscosity go onto the site's simulation settings and win over its
@@ -212,15 +212,15 @@ TEST(AppRun, EffectOverridesWinOverTheSiteKeys) {
   report::write_file_atomic(site_file, report::read_file(kSite) +
                                            "  turbulence_closure: off\n"
                                            "  artificial_viscosity_alpha: 0\n");
-  auto effect = [](const app::PreparedRun& run, const std::string& name) {
+  auto effect = [](const driver::PreparedRun& run, const std::string& name) {
     for (const scene::EffectDecision& e : run.scene.effects)
       if (e.name == name) return e;
     ADD_FAILURE() << "no decision " << name;
     return scene::EffectDecision{};
   };
-  app::RunRequest request = tiny_tank();
+  driver::RunRequest request = tiny_tank();
   request.site_file = site_file;
-  const app::PreparedRun keys = app::prepare_run(request);
+  const driver::PreparedRun keys = driver::prepare_run(request);
   EXPECT_EQ(keys.site.simulation.turbulence_closure, site::TurbulenceClosure::off);
   EXPECT_EQ(keys.scene.settings.smagorinsky_cs, 0.0);
   EXPECT_EQ(keys.scene.settings.artificial_viscosity_alpha, 0.0);
@@ -231,7 +231,7 @@ TEST(AppRun, EffectOverridesWinOverTheSiteKeys) {
   request.artificial_viscosity_alpha = 0.05;
   request.out_dir = dir / "run";
   request.duration_s = 0.002;
-  const app::PreparedRun overridden = app::prepare_run(request);
+  const driver::PreparedRun overridden = driver::prepare_run(request);
   EXPECT_EQ(overridden.site.simulation.turbulence_closure, site::TurbulenceClosure::on);
   EXPECT_EQ(overridden.site.simulation.artificial_viscosity_alpha, 0.05);
   EXPECT_EQ(overridden.scene.settings.smagorinsky_cs, scene::kSmagorinskyConstant);
@@ -246,12 +246,12 @@ TEST(AppRun, EffectOverridesWinOverTheSiteKeys) {
 
   // auto from the command line undoes the site's off: the tiny tank's estimate decides.
   request.closure = site::TurbulenceClosure::automatic;
-  const app::PreparedRun automatic = app::prepare_run(request);
+  const driver::PreparedRun automatic = driver::prepare_run(request);
   EXPECT_EQ(effect(automatic, "turbulence_closure").reason.rfind("auto: ", 0), 0u);
   EXPECT_EQ(automatic.scene.settings.smagorinsky_cs > 0.0,
             automatic.scene.regime.reynolds > scene::kLowerCriticalReynolds);
 
-  ASSERT_EQ(app::execute_run(overridden, {}).status, app::RunStatus::complete);
+  ASSERT_EQ(driver::execute_run(overridden, {}).status, driver::RunStatus::complete);
   const nlohmann::json parameters = report::read_json_file(overridden.run_dir / "parameters.json");
   EXPECT_EQ(parameters["site"]["simulation"]["turbulence_closure"], "on");
   EXPECT_EQ(parameters["site"]["simulation"]["artificial_viscosity_alpha"], 0.05);
@@ -268,16 +268,16 @@ TEST(AppRun, EffectOverridesWinOverTheSiteKeys) {
 
 TEST(AppRun, RejectsBadEffectOverrides) {
   for (double alpha : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
-    app::RunRequest request = tiny_tank();
+    driver::RunRequest request = tiny_tank();
     request.artificial_viscosity_alpha = alpha;
-    EXPECT_THROW(app::prepare_run(request), app::InputError) << alpha;
+    EXPECT_THROW(driver::prepare_run(request), driver::InputError) << alpha;
   }
-  EXPECT_EQ(app::parse_closure("off", "--closure"), site::TurbulenceClosure::off);
-  EXPECT_EQ(app::parse_closure("auto", "--closure"), site::TurbulenceClosure::automatic);
+  EXPECT_EQ(driver::parse_closure("off", "--closure"), site::TurbulenceClosure::off);
+  EXPECT_EQ(driver::parse_closure("auto", "--closure"), site::TurbulenceClosure::automatic);
   try {
-    app::parse_closure("sometimes", "--closure");
+    driver::parse_closure("sometimes", "--closure");
     ADD_FAILURE() << "accepted";
-  } catch (const app::InputError& e) {
+  } catch (const driver::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "--closure: unknown value 'sometimes'; use auto, on, off");
   }
 }
@@ -285,20 +285,20 @@ TEST(AppRun, RejectsBadEffectOverrides) {
 TEST(AppRun, RefusesADirectoryThatIsNotARun) {
   ScratchDir dir;
   report::write_file_atomic(dir / "notes.txt", "mine\n");
-  app::RunRequest request = tiny_tank();
+  driver::RunRequest request = tiny_tank();
   request.out_dir = dir.path();
-  const app::PreparedRun run = app::prepare_run(request);
-  EXPECT_THROW(app::execute_run(run, {}), app::InputError);
+  const driver::PreparedRun run = driver::prepare_run(request);
+  EXPECT_THROW(driver::execute_run(run, {}), driver::InputError);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"notes.txt"});
 }
 
 TEST(AppRun, ReplacesThePreviousRunOnly) {
   ScratchDir dir;
-  const app::PreparedRun run = completed_short_run(dir.path());
+  const driver::PreparedRun run = completed_short_run(dir.path());
   report::write_file_atomic(dir / "snapshots/snapshot_00099.vtu", "stale");
   report::write_file_atomic(dir / "notes.txt", "mine\n");
-  const app::RunOutcome again = app::execute_run(run, {});
-  ASSERT_EQ(again.status, app::RunStatus::complete);
+  const driver::RunOutcome again = driver::execute_run(run, {});
+  ASSERT_EQ(again.status, driver::RunStatus::complete);
   EXPECT_FALSE(fs::exists(dir / "snapshots/snapshot_00099.vtu"));
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   EXPECT_EQ(report::read_json_file(again.summary_path)["run"]["complete"], true);
@@ -308,13 +308,13 @@ TEST(AppRun, ReplacesThePreviousRunOnly) {
 // changed; with --force it is replaced. A run that did not complete is replaced without it.
 TEST(AppRun, RefusesToReplaceACompletedRunWithoutForce) {
   ScratchDir dir;
-  const app::PreparedRun run = completed_short_run(dir.path(), false);
+  const driver::PreparedRun run = completed_short_run(dir.path(), false);
   const std::string summary = report::read_file(dir / "summary.json");
   const std::string series = report::read_file(dir / "series.csv");
   try {
-    app::execute_run(run, {});
+    driver::execute_run(run, {});
     ADD_FAILURE() << "replaced a completed run without --force";
-  } catch (const app::InputError& e) {
+  } catch (const driver::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(dir.path().string() + ": holds a completed run"), std::string::npos)
         << what;
@@ -324,27 +324,27 @@ TEST(AppRun, RefusesToReplaceACompletedRunWithoutForce) {
   EXPECT_EQ(report::read_file(dir / "series.csv"), series);
   EXPECT_TRUE(fs::exists(dir / "report.html"));
   EXPECT_TRUE(rundir::holds_completed_run(dir.path()));
-  app::PreparedRun forced = run;
+  driver::PreparedRun forced = run;
   forced.request.force = true;
-  EXPECT_EQ(app::execute_run(forced, {}).status, app::RunStatus::complete);
+  EXPECT_EQ(driver::execute_run(forced, {}).status, driver::RunStatus::complete);
   // An interrupted run is no completed one: replaced without --force.
   std::atomic<int> stop{SIGINT};
-  app::RunControl control;
+  driver::RunControl control;
   control.stop_signal = &stop;
-  EXPECT_EQ(app::execute_run(forced, control).status, app::RunStatus::interrupted);
+  EXPECT_EQ(driver::execute_run(forced, control).status, driver::RunStatus::interrupted);
   EXPECT_FALSE(rundir::holds_completed_run(dir.path()));
-  EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  EXPECT_EQ(driver::execute_run(run, {}).status, driver::RunStatus::complete);
 }
 
 // A replacement stopped part way (here: a file of the run that cannot be removed) leaves no run
 // that reads as complete: the earlier summary is rewritten before anything is removed.
 TEST(AppRun, AReplacementStoppedPartWayLeavesNoCompleteRun) {
   ScratchDir dir;
-  const app::PreparedRun run = completed_short_run(dir.path());
+  const driver::PreparedRun run = completed_short_run(dir.path());
   fs::remove(dir / "site.yaml");
   fs::create_directories(dir / "site.yaml");
   report::write_file_atomic(dir / "site.yaml" / "in-the-way", "a directory that stays\n");
-  EXPECT_THROW(app::execute_run(run, {}), app::InputError);
+  EXPECT_THROW(driver::execute_run(run, {}), driver::InputError);
   EXPECT_FALSE(rundir::holds_completed_run(dir.path()));
   const nlohmann::json s = report::read_json_file(dir / "summary.json");
   EXPECT_EQ(s["run"]["complete"], false);
@@ -359,12 +359,12 @@ TEST(AppBatch, RefusesSitesThatShareARunDirectoryInEveryShard) {
   fs::copy_file(kSite, dir / "tiny.yaml");
   fs::copy_file(kSite, dir / "north" / "tiny.yaml");  // the same site.name, tiny-tank
   for (const char* shard : {"", "1/2", "2/2"}) {
-    app::BatchRequest request;
+    driver::BatchRequest request;
     request.sites = {dir / "tiny.yaml", dir / "north" / "tiny.yaml"};
     request.out_dir = dir / "out";
-    if (*shard) request.shard = app::parse_shard(shard);
+    if (*shard) request.shard = driver::parse_shard(shard);
     std::ostringstream out, err;
-    EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitBadInput) << shard;
+    EXPECT_EQ(driver::run_batch(request, out, err, nullptr), driver::kExitBadInput) << shard;
     EXPECT_NE(err.str().find("site.name 'tiny-tank' gives the run directory"), std::string::npos)
         << err.str();
     EXPECT_NE(err.str().find((dir / "north" / "tiny.yaml").string()), std::string::npos);
@@ -377,13 +377,13 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   ScratchDir dir;
   fs::copy_file(kSite, dir / "tiny.yaml");
   report::write_file_atomic(dir / "broken.yaml", "site: [\n");
-  app::BatchRequest request;
+  driver::BatchRequest request;
   request.sites = {dir / "tiny.yaml", dir / "broken.yaml"};
   request.out_dir = dir / "out";
   request.overrides.duration_s = 0.25;  // the front reaches the pier at about 0.19 s
   request.overrides.threads = 1;
   std::ostringstream out, err;
-  EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitBadInput);
+  EXPECT_EQ(driver::run_batch(request, out, err, nullptr), driver::kExitBadInput);
   std::string text = out.str();
   EXPECT_NE(text.find("== tiny-tank (" + (dir / "tiny.yaml").string() + ") -> "), std::string::npos)
       << text;
@@ -399,34 +399,34 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   request.out_dir = dir / "short";
   request.overrides.duration_s = 0.002;
   out.str("");
-  EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitNotAssessed);
+  EXPECT_EQ(driver::run_batch(request, out, err, nullptr), driver::kExitNotAssessed);
   text = out.str();
   EXPECT_NE(text.find("\n   tiny-tank: not assessed (exit code 4): "), std::string::npos) << text;
 }
 
 TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {
   ScratchDir dir;
-  app::BatchRequest request;
+  driver::BatchRequest request;
   request.sites = {kSite};
   request.out_dir = dir / "out";
   const std::atomic<int> stop{SIGINT};  // arrived before the first site
   std::ostringstream out, err;
-  EXPECT_EQ(app::run_batch(request, out, err, &stop), app::kExitInterrupted);
+  EXPECT_EQ(driver::run_batch(request, out, err, &stop), driver::kExitInterrupted);
   EXPECT_NE(report::read_file(dir / "out" / "index.md").find("not run"), std::string::npos);
 }
 
 TEST(AppRun, AFailedAssessmentLeavesNoReportAndSaysSoInTheSummary) {
   ScratchDir dir;
-  const app::PreparedRun run = completed_short_run(dir.path());
+  const driver::PreparedRun run = completed_short_run(dir.path());
   ASSERT_TRUE(fs::exists(dir / "report.html"));
   // The same run again, with a file where the report's figures go (made while the simulation
   // runs): it stands for any failure of the assessment after a complete simulation.
-  app::RunControl control;
+  driver::RunControl control;
   control.observer = [&](const sph::Solver&) {
     if (!fs::exists(dir / "figures")) report::write_file_atomic(dir / "figures", "in the way\n");
   };
-  const app::RunOutcome again = app::execute_run(run, control);
-  EXPECT_EQ(again.status, app::RunStatus::failed);
+  const driver::RunOutcome again = driver::execute_run(run, control);
+  EXPECT_EQ(again.status, driver::RunStatus::failed);
   EXPECT_NE(again.error.find("its assessment failed"), std::string::npos) << again.error;
   const nlohmann::json s = report::read_json_file(again.summary_path);
   EXPECT_EQ(s["run"]["complete"], true);
@@ -438,16 +438,16 @@ TEST(AppRun, AFailedAssessmentLeavesNoReportAndSaysSoInTheSummary) {
 
 TEST(AppRun, OneWriterPerRunDirectory) {
   ScratchDir dir;
-  const app::PreparedRun run = completed_short_run(dir.path());
+  const driver::PreparedRun run = completed_short_run(dir.path());
   const std::string summary = report::read_file(dir / "summary.json");
   {
     // another writer holds the directory: the run is refused before it changes anything
     const rundir::RunDirLock other(dir.path());
-    EXPECT_THROW(rundir::RunDirLock{dir.path()}, app::InputError);
+    EXPECT_THROW(rundir::RunDirLock{dir.path()}, driver::InputError);
     try {
-      app::execute_run(run, {});
+      driver::execute_run(run, {});
       ADD_FAILURE() << "ran into a locked directory";
-    } catch (const app::InputError& e) {
+    } catch (const driver::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("another pierflow process is writing"),
                 std::string::npos)
           << e.what();
@@ -456,19 +456,19 @@ TEST(AppRun, OneWriterPerRunDirectory) {
     EXPECT_TRUE(fs::exists(dir / "report.html"));
   }
   // released with its holder
-  EXPECT_EQ(app::execute_run(run, {}).status, app::RunStatus::complete);
+  EXPECT_EQ(driver::execute_run(run, {}).status, driver::RunStatus::complete);
 }
 
 // The batch lists a site whose flow did not reach the pier as not assessed, with its own exit
 // code, and keeps a completed run unless --force is given.
 TEST(AppBatch, ASiteNotAssessedIsListedSoAndExitsFour) {
   ScratchDir dir;
-  app::BatchRequest request;
+  driver::BatchRequest request;
   request.sites = {kSite};
   request.out_dir = dir / "out";
   request.overrides.duration_s = 0.002;
   std::ostringstream out, err;
-  EXPECT_EQ(app::run_batch(request, out, err, nullptr), app::kExitNotAssessed) << err.str();
+  EXPECT_EQ(driver::run_batch(request, out, err, nullptr), driver::kExitNotAssessed) << err.str();
   const std::string index = report::read_file(dir / "out" / "index.md");
   EXPECT_NE(index.find("| not assessed: the flow did not reach the pier"), std::string::npos)
       << index;
@@ -476,9 +476,9 @@ TEST(AppBatch, ASiteNotAssessedIsListedSoAndExitsFour) {
   EXPECT_NE(index.find("[report](tiny-tank-dx0.02/report.html)"), std::string::npos) << index;
   // again into the same directory: the completed run is kept, the site listed as failed
   std::ostringstream out2, err2;
-  EXPECT_EQ(app::run_batch(request, out2, err2, nullptr), app::kExitBadInput);
+  EXPECT_EQ(driver::run_batch(request, out2, err2, nullptr), driver::kExitBadInput);
   EXPECT_NE(err2.str().find("holds a completed run"), std::string::npos) << err2.str();
   request.overrides.force = true;
   std::ostringstream out3, err3;
-  EXPECT_EQ(app::run_batch(request, out3, err3, nullptr), app::kExitNotAssessed) << err3.str();
+  EXPECT_EQ(driver::run_batch(request, out3, err3, nullptr), driver::kExitNotAssessed) << err3.str();
 }

@@ -7,16 +7,16 @@
 #include <fstream>
 #include <numbers>
 
-#include "calibration.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/vtu.hpp"
 #include "pierflow/site/site.hpp"
-#include "plan.hpp"
+#include "pierflow/study/calibration.hpp"
+#include "pierflow/study/plan.hpp"
 #include "report_scratch_dir.hpp"
 
 using namespace pierflow;
-using namespace pierflow::app;
+using namespace pierflow::study;
 namespace fs = std::filesystem;
 
 namespace {

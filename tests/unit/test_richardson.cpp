@@ -6,9 +6,9 @@
 #include <cmath>
 #include <vector>
 
-#include "richardson.hpp"
+#include "pierflow/study/richardson.hpp"
 
-using namespace pierflow::app;
+using namespace pierflow::study;
 
 namespace {
 

@@ -9,11 +9,12 @@
 #include <fmt/format.h>
 
 #include "pierflow/report/atomic_file.hpp"
+#include "pierflow/study/study.hpp"
 #include "report_scratch_dir.hpp"
-#include "study.hpp"
 
 using namespace pierflow;
-using namespace pierflow::app;
+using namespace pierflow::driver;
+using namespace pierflow::study;
 namespace fs = std::filesystem;
 
 namespace {

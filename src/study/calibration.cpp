@@ -1,4 +1,4 @@
-#include "calibration.hpp"
+#include "pierflow/study/calibration.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -22,7 +22,7 @@
 #define PIERFLOW_BUILD_DESCRIPTION "unknown build"
 #endif
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -341,4 +341,4 @@ void save_calibration(const fs::path& store, const Calibration& calibration) {
   report::write_json_file(store, {{"format", kStoreFormat}, {"calibrations", entries}});
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

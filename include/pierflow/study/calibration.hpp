@@ -13,9 +13,9 @@
 
 #include "pierflow/material/material.hpp"
 #include "pierflow/scene/scene.hpp"
-#include "plan.hpp"
+#include "pierflow/study/plan.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 // What a throughput figure belongs to.
 struct MachineKey {
@@ -105,4 +105,4 @@ std::optional<Calibration> stored_calibration(const sph::SolverSettings& setting
 // Adds `calibration` to the store (atomically), replacing one for the same machine and scheme.
 void save_calibration(const std::filesystem::path& store, const Calibration& calibration);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

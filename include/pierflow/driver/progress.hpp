@@ -8,10 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "pierflow/driver/run.hpp"
 #include "pierflow/sph/solver.hpp"
-#include "run.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 class ProgressReporter {
  public:
@@ -74,4 +74,4 @@ class StageProgress {
 // "1h02m", "4m12s", "38s".
 std::string format_duration(double seconds);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -1,4 +1,4 @@
-#include "plan.hpp"
+#include "pierflow/study/plan.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -10,7 +10,7 @@
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/vtu.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 namespace {
 
@@ -125,4 +125,4 @@ RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double du
   return plan;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

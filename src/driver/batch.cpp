@@ -1,4 +1,4 @@
-#include "batch.hpp"
+#include "pierflow/driver/batch.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -12,7 +12,7 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/json.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 namespace fs = std::filesystem;
 
 Shard parse_shard(const std::string& text) {
@@ -186,4 +186,4 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
   return code;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

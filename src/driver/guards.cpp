@@ -1,15 +1,15 @@
-#include "guards.hpp"
+#include "pierflow/driver/guards.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <cmath>
 
-#include "calibration.hpp"
+#include "pierflow/driver/progress.hpp"
 #include "pierflow/site/resolution.hpp"
-#include "progress.hpp"
+#include "pierflow/study/calibration.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 std::string Refusal::message() const {
   if (particle_limit) return fmt::format("{}: {}; {}", option, fmt::join(problems, "; "), remedy);
@@ -62,13 +62,13 @@ std::optional<Refusal> spacing_refusal(const RunRequest& request, const site::Si
   return std::nullopt;
 }
 
-double confirmation_wall_time_s(const RunPlan& plan, int threads) {
+double confirmation_wall_time_s(const study::RunPlan& plan, int threads) {
   if (plan.wall_time_s) return *plan.wall_time_s;
   return plan.steps * kUncalibratedFluid_s * static_cast<double>(plan.fluid) /
          static_cast<double>(std::max(threads, 1));
 }
 
-std::optional<std::string> confirmation_reason(const RunPlan& plan, int threads) {
+std::optional<std::string> confirmation_reason(const study::RunPlan& plan, int threads) {
   std::vector<std::string> why;
   const double wall_s = confirmation_wall_time_s(plan, threads);
   if (wall_s > kConfirmWallTime_s) {
@@ -86,8 +86,8 @@ std::optional<std::string> confirmation_reason(const RunPlan& plan, int threads)
 
 std::optional<std::string> confirmation_reason(const PreparedRun& run, int threads) {
   const sph::Solver solver(run.scene.settings, run.scene.particles);
-  const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
-  const RunPlan plan = plan_run(run.scene, solver, run.site.simulation.duration_s,
+  const std::optional<study::Calibration> calibration = study::stored_calibration(solver.settings(), threads);
+  const study::RunPlan plan = study::plan_run(run.scene, solver, run.site.simulation.duration_s,
                                 run.site.simulation.output_interval_s,
                                 calibration ? std::optional(calibration->model) : std::nullopt);
   return confirmation_reason(plan, threads);
@@ -106,4 +106,4 @@ std::string disk_size(std::uintmax_t bytes) {
   return fmt::format("{:.1f} TB", b / 1e12);
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "richardson.hpp"
-#include "run.hpp"
-#include "study_figures.hpp"
+#include "pierflow/driver/run.hpp"
+#include "pierflow/study/richardson.hpp"
+#include "pierflow/study/study_figures.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 struct StudyRequest {
   std::filesystem::path site_file;
@@ -89,22 +89,22 @@ std::optional<ErrorReference> error_reference(const StudyConvergence& c);
 // each group, each with its run directory out_dir/<label> (`dx0.04`, `dx0.04-wendland-c2-h1.5`,
 // ... naming the settings that were given). Throws InputError for a ladder that cannot be run
 // (fewer than 2 spacings, a repeated spacing, a bad value).
-std::vector<RunRequest> study_rungs(const StudyRequest& request);
+std::vector<driver::RunRequest> study_rungs(const StudyRequest& request);
 
 // Without --regularisation, sets the cap of every rung of a group (`rungs` as study_rungs gives
 // them) to the default cap of the group's finest spacing (docs/accuracy.md). Builds the scene of
 // each group's finest rung; writes nothing.
-void hold_caps_within_groups(const StudyRequest& request, std::vector<RunRequest>& rungs);
+void hold_caps_within_groups(const StudyRequest& request, std::vector<driver::RunRequest>& rungs);
 
 // The group of a prepared rung: its settings other than dx, "cubic-spline, h/dx 1.3, eta_max
 // 318.2 Pa s", with ", closure on" (auto, off) when the study compares closures and ", solver
 // tolerance 0.0001 g" when it compares tolerances.
-std::string study_group_name(const StudyRequest& request, const PreparedRun& rung);
+std::string study_group_name(const StudyRequest& request, const driver::PreparedRun& rung);
 
 struct StudyControl {
   std::ostream* out = nullptr;       // each run's plan and outcome; nullptr = silent
   std::ostream* progress = nullptr;  // progress lines of each run
-  ProgressStyle progress_style = ProgressStyle::quiet;
+  driver::ProgressStyle progress_style = driver::ProgressStyle::quiet;
   const std::atomic<int>* stop_signal = nullptr;  // stops the current run and the study
 };
 
@@ -127,4 +127,4 @@ std::vector<std::filesystem::path> write_study_tables(const StudyTable& table,
 // An SVG plot of each figure's error against wall time, one line per group and figure.
 std::string study_plot_svg(const StudyTable& table);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

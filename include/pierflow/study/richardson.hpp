@@ -13,7 +13,7 @@
 #include <span>
 #include <string_view>
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 struct LadderPoint {
   double dx_m = 0.0;
@@ -44,4 +44,4 @@ Extrapolation richardson(std::span<const LadderPoint> ladder);
 // (value - reference) / |reference|; nothing when the reference is 0 or either is not finite.
 std::optional<double> relative_change(double value, double reference);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

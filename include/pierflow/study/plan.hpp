@@ -15,7 +15,7 @@
 #include "pierflow/scene/scene.hpp"
 #include "pierflow/sph/solver.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 // Steps a run takes over duration / dt_estimate(): dt_estimate() is the step at rest, an upper
 // bound, and the flow's speed and accelerations shorten the mean step a little. Observed on the
@@ -101,4 +101,4 @@ RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double du
 // it: the effect set, the kernel and h/dx ("viscous+yield+repulsion, cubic-spline, h/dx 1.3").
 std::string scheme_key(const sph::SolverSettings& settings);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

@@ -6,7 +6,7 @@
 
 #include "pierflow/assess/assessment.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 // Reads the run directory, assesses it, writes report.html, report.md and figures/, then
 // rewrites summary.json atomically with the assessment keys (the verdict among them). Prints the
@@ -19,4 +19,4 @@ assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostre
 // load, blockage risk and what to do; for a pier the flow did not reach, why, and no load.
 void print_first_screen(std::ostream& out, const assess::Assessment& a);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -1,4 +1,4 @@
-#include "checkpoint.hpp"
+#include "pierflow/driver/checkpoint.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +13,7 @@
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/rundir/layout.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -210,4 +210,4 @@ RunCheckpoint read_checkpoint(const fs::path& file) {
   return c;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -25,7 +25,7 @@
 #include "pierflow/site/site_error.hpp"
 #include "pierflow/sph/solver.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 // Exit codes of the program (docs/running.md).
 inline constexpr int kExitOk = 0;
@@ -163,4 +163,4 @@ RunOutcome execute_run(const PreparedRun& prepared, const RunControl& control);
 // prepare_run() then execute_run().
 RunOutcome run_site(const RunRequest& request, const RunControl& control);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 struct StudyFigure {
   std::string name;     // column name, unit in the name (`peak_load_N`)
@@ -31,4 +31,4 @@ class FigureSource {
 // vacuum-zone length, deposit depth at the pier (study_figures.cpp).
 std::unique_ptr<FigureSource> default_figure_source();
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

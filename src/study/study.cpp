@@ -1,4 +1,4 @@
-#include "study.hpp"
+#include "pierflow/study/study.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,18 +8,18 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "calibration.hpp"
-#include "guards.hpp"
+#include "pierflow/driver/guards.hpp"
+#include "pierflow/driver/progress.hpp"
 #include "pierflow/rundir/run_dir.hpp"
-#include "progress.hpp"
+#include "pierflow/study/calibration.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string rung_label(const StudyRequest& study, const RunRequest& rung) {
+std::string rung_label(const StudyRequest& study, const driver::RunRequest& rung) {
   std::string label = fmt::format("dx{:g}", *rung.dx_m);
   if (!study.kernels.empty()) label += fmt::format("-{}", site::to_string(*rung.kernel));
   if (!study.h_over_dx.empty()) label += fmt::format("-h{:g}", *rung.h_over_dx);
@@ -97,26 +97,26 @@ std::optional<ErrorReference> error_reference(const StudyConvergence& c) {
   return std::nullopt;
 }
 
-std::vector<RunRequest> study_rungs(const StudyRequest& study) {
+std::vector<driver::RunRequest> study_rungs(const StudyRequest& study) {
   if (study.dx_m.size() < 2) {
-    throw InputError(
+    throw driver::InputError(
         fmt::format("--dx: a study needs at least 2 spacings, got {}", study.dx_m.size()));
   }
   std::vector<double> dx = study.dx_m;
   std::sort(dx.begin(), dx.end(), std::greater<>());
   for (std::size_t k = 0; k < dx.size(); ++k) {
     if (!(std::isfinite(dx[k]) && dx[k] > 0.0 && dx[k] <= 10.0)) {
-      throw InputError(fmt::format("--dx: every spacing must lie in (0, 10] m, got {:g}", dx[k]));
+      throw driver::InputError(fmt::format("--dx: every spacing must lie in (0, 10] m, got {:g}", dx[k]));
     }
     if (k > 0 && dx[k] == dx[k - 1]) {
-      throw InputError(fmt::format("--dx: the spacing {:g} m is given twice", dx[k]));
+      throw driver::InputError(fmt::format("--dx: the spacing {:g} m is given twice", dx[k]));
     }
   }
   auto unique = [](const auto& values, const char* option) {
     for (std::size_t i = 0; i < values.size(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         if (values[i] == values[j])
-          throw InputError(fmt::format("{}: a value is given twice", option));
+          throw driver::InputError(fmt::format("{}: a value is given twice", option));
       }
     }
   };
@@ -125,14 +125,14 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
   unique(study.eta_max_Pa_s, "--regularisation");
   unique(study.closures, "--closure");
   unique(study.implicit_tolerance, "--solver-tolerance");
-  std::vector<RunRequest> rungs;
+  std::vector<driver::RunRequest> rungs;
   for (const auto& kernel : or_unset(study.kernels)) {
     for (const auto& h : or_unset(study.h_over_dx)) {
       for (const auto& eta : or_unset(study.eta_max_Pa_s)) {
         for (const auto& closure : or_unset(study.closures)) {
           for (const auto& tolerance : or_unset(study.implicit_tolerance)) {
           for (double d : dx) {
-            RunRequest r;
+            driver::RunRequest r;
             r.site_file = study.site_file;
             r.dx_m = d;
             r.kernel = kernel;
@@ -155,20 +155,20 @@ std::vector<RunRequest> study_rungs(const StudyRequest& study) {
   return rungs;
 }
 
-void hold_caps_within_groups(const StudyRequest& request, std::vector<RunRequest>& rungs) {
+void hold_caps_within_groups(const StudyRequest& request, std::vector<driver::RunRequest>& rungs) {
   // The default cap shrinks with h (docs/scenes.md), and a ladder that let it change would
   // compare plug stiffness as well as resolution. The finest rung's cap is the smallest, so no
   // rung's viscous step limit falls below its acoustic one.
   const std::size_t per_group = request.dx_m.size();
   for (std::size_t first = 0; first + per_group <= rungs.size(); first += per_group) {
-    RunRequest& finest = rungs[first + per_group - 1];
+    driver::RunRequest& finest = rungs[first + per_group - 1];
     if (finest.eta_max_Pa_s) continue;
-    const double cap = prepare_run(finest).scene.settings.eta_max_Pa_s;
+    const double cap = driver::prepare_run(finest).scene.settings.eta_max_Pa_s;
     for (std::size_t k = first; k < first + per_group; ++k) rungs[k].eta_max_Pa_s = cap;
   }
 }
 
-std::string study_group_name(const StudyRequest& request, const PreparedRun& rung) {
+std::string study_group_name(const StudyRequest& request, const driver::PreparedRun& rung) {
   const site::Simulation& sim = rung.site.simulation;
   // shortest round-trip numbers: two groups that differ in a setting never share a name
   std::string name = fmt::format("{}, h/dx {}, eta_max {} Pa s", site::to_string(sim.kernel),
@@ -184,10 +184,10 @@ std::string study_group_name(const StudyRequest& request, const PreparedRun& run
 
 StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
                        const StudyControl& control) {
-  std::vector<RunRequest> rungs = study_rungs(request);
+  std::vector<driver::RunRequest> rungs = study_rungs(request);
   const fs::path& dir = request.out_dir;
   if (fs::exists(dir) && !(fs::is_directory(dir) && (fs::is_empty(dir) || is_study_dir(dir)))) {
-    throw InputError(fmt::format(
+    throw driver::InputError(fmt::format(
         "{}: exists, and is neither empty nor a pierflow study directory; give another --out",
         dir.string()));
   }
@@ -198,11 +198,11 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
   std::vector<std::string> labels;
   StudyOutcome outcome;
   StudyTable& table = outcome.table;
-  for (const RunRequest& r : rungs) {
-    const PreparedRun prepared = prepare_run(r);
+  for (const driver::RunRequest& r : rungs) {
+    const driver::PreparedRun prepared = driver::prepare_run(r);
     labels.push_back(r.out_dir->filename().string());
     if (std::find(labels.begin(), labels.end() - 1, labels.back()) != labels.end() - 1) {
-      throw InputError(fmt::format(
+      throw driver::InputError(fmt::format(
           "two rungs of the study would share the run directory {} (spacings or settings that "
           "print alike); make them differ more",
           (dir / labels.back()).string()));
@@ -211,7 +211,7 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     table.duration_s = prepared.site.simulation.duration_s;
     // a rung's completed run is refused before any rung runs, not when its turn comes
     if (!request.force && rundir::holds_completed_run(*r.out_dir)) {
-      throw InputError(fmt::format(
+      throw driver::InputError(fmt::format(
           "{}: holds a completed run of an earlier study; it is kept. --force replaces the "
           "study's runs, or give another --out",
           r.out_dir->string()));
@@ -220,9 +220,9 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     if (!r.confirmed) {
       if (r.threads > 0) omp_set_num_threads(r.threads);
       if (const std::optional<std::string> why =
-              confirmation_reason(prepared, omp_get_max_threads())) {
-        throw InputError(
-            fmt::format("study run {}: {}", labels.back(), confirmation_error(prepared, *why)));
+              driver::confirmation_reason(prepared, omp_get_max_threads())) {
+        throw driver::InputError(
+            fmt::format("study run {}: {}", labels.back(), driver::confirmation_error(prepared, *why)));
       }
     }
   }
@@ -232,17 +232,17 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
 
   outcome.all_complete = true;
   for (std::size_t k = 0; k < rungs.size(); ++k) {
-    const PreparedRun prepared = prepare_run(rungs[k]);
+    const driver::PreparedRun prepared = driver::prepare_run(rungs[k]);
     if (control.out) {
       fmt::print(*control.out, "\nstudy run {} of {}: {}\n", k + 1, rungs.size(), labels[k]);
     }
-    RunControl rc;
+    driver::RunControl rc;
     rc.out = control.out;
     rc.progress = control.progress;
     rc.progress_style = control.progress_style;
     rc.stop_signal = control.stop_signal;
     const double cpu_start = process_cpu_s();
-    const RunOutcome ran = execute_run(prepared, rc);
+    const driver::RunOutcome ran = driver::execute_run(prepared, rc);
     const double cpu_s = process_cpu_s() - cpu_start;
 
     StudyRun run;
@@ -260,7 +260,7 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     run.steps = ran.steps;
     run.wall_time_s = ran.wall_time_s;
     run.cpu_time_s = cpu_s / omp_get_max_threads();
-    run.complete = ran.status == RunStatus::complete;
+    run.complete = ran.status == driver::RunStatus::complete;
     run.run_dir = labels[k];
     run.figures.assign(table.figures.size(), std::nullopt);
     if (run.complete) {
@@ -273,13 +273,13 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
     outcome.all_complete = outcome.all_complete && run.complete;
     if (control.out && run.complete) {
       fmt::print(*control.out, "study run {} complete: {} steps in {}\n", labels[k], run.steps,
-                 format_duration(run.wall_time_s));
+                 driver::format_duration(run.wall_time_s));
     } else if (control.out) {
       fmt::print(*control.out, "study run {} did not complete: {}\n", labels[k],
                  ran.error.empty() ? std::string("interrupted") : ran.error);
     }
     outcome.files = write_study_tables(table, dir);
-    if (ran.status == RunStatus::interrupted) {
+    if (ran.status == driver::RunStatus::interrupted) {
       outcome.interrupted = true;
       break;
     }
@@ -287,4 +287,4 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
   return outcome;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

@@ -1,9 +1,9 @@
-#include "documents.hpp"
+#include "pierflow/driver/documents.hpp"
 
 #include <cmath>
 #include <string>
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 using nlohmann::json;
 
@@ -164,4 +164,4 @@ json pass_times_json(const sph::PassTimes& t) {
   };
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -1,4 +1,4 @@
-#include "run.hpp"
+#include "pierflow/driver/run.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -14,11 +14,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "assess_dir.hpp"
-#include "calibration.hpp"
-#include "checkpoint.hpp"
-#include "documents.hpp"
-#include "guards.hpp"
+#include "pierflow/driver/assess_dir.hpp"
+#include "pierflow/driver/checkpoint.hpp"
+#include "pierflow/driver/documents.hpp"
+#include "pierflow/driver/guards.hpp"
+#include "pierflow/driver/progress.hpp"
 #include "pierflow/probe/deposit.hpp"
 #include "pierflow/probe/pier_sampler.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
@@ -31,11 +31,11 @@
 #include "pierflow/scene/pier.hpp"
 #include "pierflow/site/resolution.hpp"
 #include "pierflow/sph/solver.hpp"
+#include "pierflow/study/calibration.hpp"
+#include "pierflow/study/plan.hpp"
 #include "pierflow/version.hpp"
-#include "plan.hpp"
-#include "progress.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -127,15 +127,15 @@ std::string source_note(material::ValueSource source) {
 }
 
 // The plan of what is left of the run: all of it, or what a resumed run has still to do.
-RunPlan remaining_plan(const PreparedRun& run, const sph::Solver& solver,
-                       const std::optional<Calibration>& calibration) {
-  return plan_run(run.scene, solver, run.site.simulation.duration_s - solver.time(),
+study::RunPlan remaining_plan(const PreparedRun& run, const sph::Solver& solver,
+                       const std::optional<study::Calibration>& calibration) {
+  return study::plan_run(run.scene, solver, run.site.simulation.duration_s - solver.time(),
                   run.site.simulation.output_interval_s,
                   calibration ? std::optional(calibration->model) : std::nullopt);
 }
 
 void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& solver, int threads,
-                const RunPlan& plan, const std::optional<Calibration>& calibration) {
+                const study::RunPlan& plan, const std::optional<study::Calibration>& calibration) {
   const material::ResolvedMaterial& m = run.material;
   const material::DebrisInput& in = run.site.debris;
   const scene::Scene& scene = run.scene;
@@ -179,7 +179,7 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
              "time step: at most {:.3g} s (acoustic and viscous limits at rest); {:g} s of flow "
              "{} at least {:.0f} steps\n",
              dt, duration, solver.time() > 0.0 ? "left take" : "takes", std::ceil(duration / dt));
-  const std::size_t per_particle = solver_bytes_per_particle(solver.particles());
+  const std::size_t per_particle = study::solver_bytes_per_particle(solver.particles());
   fmt::print(out,
              "memory: about {:.1f} MiB in the solver ({} particles x {} bytes, the cell grids "
              "and the neighbour lists)\n",
@@ -195,7 +195,7 @@ void print_plan(std::ostream& out, const PreparedRun& run, const sph::Solver& so
                "with threads: {} (pierflow plan measures one)\n",
                plan.scheme, threads);
   }
-  const DiskEstimate& d = plan.disk;
+  const study::DiskEstimate& d = plan.disk;
   fmt::print(out,
              "disk: about {} ({} snapshots x {}, the fixed boundary {}, series {}, deposit maps "
              "{}; docs/running.md), and a checkpoint of {} while the run is not complete\n",
@@ -463,8 +463,8 @@ RunOutcome execute_run(const PreparedRun& run, const RunControl& control) {
                                    (run.run_dir / rundir::kCheckpointFile).string()));
     }
   }
-  const std::optional<Calibration> calibration = stored_calibration(solver.settings(), threads);
-  const RunPlan plan = remaining_plan(run, solver, calibration);
+  const std::optional<study::Calibration> calibration = study::stored_calibration(solver.settings(), threads);
+  const study::RunPlan plan = remaining_plan(run, solver, calibration);
   if (control.out) print_plan(*control.out, run, solver, threads, plan, calibration);
   // A long or large run starts only when confirmed; a resumed one was when it started.
   if (const std::optional<std::string> why = confirmation_reason(plan, threads);
@@ -729,4 +729,4 @@ RunOutcome run_site(const RunRequest& request, const RunControl& control) {
   return execute_run(prepare_run(request), control);
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -5,9 +5,9 @@
 #include <fmt/format.h>
 
 #include "pierflow/report/atomic_file.hpp"
-#include "study.hpp"
+#include "pierflow/study/study.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 namespace fs = std::filesystem;
 
@@ -182,4 +182,4 @@ std::vector<fs::path> write_study_tables(const StudyTable& table, const fs::path
   return written;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

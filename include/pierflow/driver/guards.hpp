@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "plan.hpp"
-#include "run.hpp"
+#include "pierflow/driver/run.hpp"
+#include "pierflow/study/plan.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 // The resolution guard (pierflow/site/resolution.hpp: every size the spacing must resolve) and
 // the particle limit on a spacing given on the command line (--dx, --preset); the site loader
@@ -42,10 +42,10 @@ inline constexpr double kUncalibratedFluid_s = 1e-6;
 
 // The wall time the confirmation rule takes for `plan`: the calibrated estimate, else
 // kUncalibratedFluid_s per fluid particle-step over `threads`.
-double confirmation_wall_time_s(const RunPlan& plan, int threads);
+double confirmation_wall_time_s(const study::RunPlan& plan, int threads);
 // Why a run of `plan` at `threads` threads needs `--yes` ("estimated at 7h12m, more than 6 h;
 // and 12 GB of output, more than 10 GB"), or nothing.
-std::optional<std::string> confirmation_reason(const RunPlan& plan, int threads);
+std::optional<std::string> confirmation_reason(const study::RunPlan& plan, int threads);
 
 // confirmation_reason() of a prepared run not yet started, at `threads` threads: builds its
 // solver (no step) and plans it with the stored calibration, as `pierflow run` does before it
@@ -57,4 +57,4 @@ std::string confirmation_error(const PreparedRun& run, const std::string& why);
 // "26 MB", "8.1 GB" (decimal units, as disk sizes are sold and shown).
 std::string disk_size(std::uintmax_t bytes);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

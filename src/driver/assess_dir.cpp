@@ -1,4 +1,4 @@
-#include "assess_dir.hpp"
+#include "pierflow/driver/assess_dir.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -6,7 +6,7 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/rundir/layout.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 void print_verdict(std::ostream& out, const assess::Assessment& a) {
   const assess::Verdict& v = a.verdict;
@@ -125,4 +125,4 @@ assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostre
   return a;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "run.hpp"
+#include "pierflow/driver/run.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 struct Shard {
   std::size_t index = 1;  // 1-based
@@ -41,4 +41,4 @@ struct BatchRequest {
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

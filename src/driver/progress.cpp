@@ -1,11 +1,11 @@
-#include "progress.hpp"
+#include "pierflow/driver/progress.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <utility>
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 namespace {
 
@@ -116,4 +116,4 @@ void StageProgress::print(std::string_view text) {
   *out_ << '\r' << text << "\x1b[K" << std::flush;
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

@@ -1,8 +1,8 @@
-#include "study_figures.hpp"
+#include "pierflow/study/study_figures.hpp"
 
 #include "pierflow/assess/assessment.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 namespace {
 
@@ -44,4 +44,4 @@ std::unique_ptr<FigureSource> default_figure_source() {
   return std::make_unique<AssessmentFigures>();
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include "pierflow/report/svg.hpp"
-#include "study.hpp"
+#include "pierflow/study/study.hpp"
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 namespace {
 
@@ -120,4 +120,4 @@ std::string study_plot_svg(const StudyTable& table) {
   return svg + "</svg>\n";
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

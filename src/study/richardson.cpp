@@ -1,10 +1,10 @@
-#include "richardson.hpp"
+#include "pierflow/study/richardson.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace pierflow::app {
+namespace pierflow::study {
 
 std::string_view to_string(ConvergenceStatus status) {
   switch (status) {
@@ -96,4 +96,4 @@ std::optional<double> relative_change(double value, double reference) {
   return (value - reference) / std::abs(reference);
 }
 
-}  // namespace pierflow::app
+}  // namespace pierflow::study

@@ -11,7 +11,7 @@
 #include "pierflow/sph/settings.hpp"
 #include "pierflow/sph/solver.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 // Class, unit weight, resolved values with their sources, extrapolation and warnings.
 nlohmann::json material_json(const material::DebrisInput& input,
@@ -32,4 +32,4 @@ nlohmann::json pier_loads_json(const probe::PierSampler& sampler);
 // Wall-clock seconds per solver pass and in total.
 nlohmann::json pass_times_json(const sph::PassTimes& times);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver

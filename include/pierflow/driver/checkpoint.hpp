@@ -11,11 +11,11 @@
 #include <optional>
 #include <string>
 
+#include "pierflow/driver/run.hpp"
 #include "pierflow/probe/pier_sampler.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
-#include "run.hpp"
 
-namespace pierflow::app {
+namespace pierflow::driver {
 
 struct RunCheckpoint {
   RunRequest request;  // as the run was started (site file as given, overrides, threads)
@@ -33,4 +33,4 @@ void write_checkpoint(const std::filesystem::path& run_dir, const RunCheckpoint&
 // truncated, corrupt or of another version.
 RunCheckpoint read_checkpoint(const std::filesystem::path& file);
 
-}  // namespace pierflow::app
+}  // namespace pierflow::driver
