@@ -5,7 +5,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(pierflow_driver STATIC assess_dir.cpp batch.cpp checkpoint.cpp documents.cpp
-            guards.cpp progress.cpp run.cpp)
+            guards.cpp progress.cpp run.cpp run_session.cpp)
 target_link_libraries(pierflow_driver
   PUBLIC pierflow_site pierflow_material pierflow_scene pierflow_probe pierflow_report
          pierflow_assess pierflow_pages pierflow_rundir pierflow_plan
