@@ -189,8 +189,8 @@ TEST(Plan, PrintsEveryPresetWithAnEstimate) {
 }
 
 // The plan marks as refused what `pierflow run` refuses, with the run's reason (the same
-// function decides, src/app/guards.hpp), for rows built and scaled alike, and notes the rows a
-// run would start only with --yes; every row it estimates has a disk figure.
+// function decides, pierflow/driver/guards.hpp), for rows built and scaled alike, and notes the
+// rows a run would start only with --yes; every row it estimates has a disk figure.
 TEST(Plan, MarksTheRowsTheRunRefusesWithTheReason) {
   report::test::ScratchDir scratch;
   const fs::path sites = fs::path(PIERFLOW_SOURCE_DIR) / "sites";

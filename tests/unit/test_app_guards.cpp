@@ -1,6 +1,6 @@
-// What `pierflow run` refuses or asks to have confirmed before it starts (src/app/guards.hpp):
-// the spacing guard that `plan` shares with `run`, the rule for long or large runs, and `--yes`
-// passed through `run`, `batch` and `study`.
+// What `pierflow run` refuses or asks to have confirmed before it starts
+// (pierflow/driver/guards.hpp): the spacing guard that `plan` shares with `run`, the rule for long
+// or large runs, and `--yes` passed through `run`, `batch` and `study`.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -1,5 +1,6 @@
-// The plan model (src/app/plan.hpp) and its throughput calibration (calibration.hpp): the fit,
-// the store's round trip, the store's location, a real (tiny) calibration and a plan of a scene.
+// The plan model (pierflow/study/plan.hpp) and its throughput calibration (calibration.hpp): the
+// fit, the store's round trip, the store's location, a real (tiny) calibration and a plan of a
+// scene.
 #include <gtest/gtest.h>
 
 #include <cmath>

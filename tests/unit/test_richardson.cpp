@@ -1,6 +1,6 @@
-// Richardson extrapolation and observed order over refinement ladders (src/app/richardson.hpp),
-// against analytic sequences f(dx) = f0 + C dx^p with equal and unequal refinement ratios, and
-// the sequences that have no order.
+// Richardson extrapolation and observed order over refinement ladders
+// (pierflow/study/richardson.hpp), against analytic sequences f(dx) = f0 + C dx^p with equal and
+// unequal refinement ratios, and the sequences that have no order.
 #include <gtest/gtest.h>
 
 #include <cmath>

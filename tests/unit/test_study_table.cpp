@@ -1,5 +1,5 @@
-// The study's ladder and tables (src/app/study.hpp): rungs from the options, the convergence of
-// each group, and the CSV, Markdown and SVG files written from a table.
+// The study's ladder and tables (pierflow/study/study.hpp): rungs from the options, the convergence
+// of each group, and the CSV, Markdown and SVG files written from a table.
 #include <gtest/gtest.h>
 
 #include <cmath>

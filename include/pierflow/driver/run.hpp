@@ -3,7 +3,7 @@
 //
 //   prepare_run()  site file -> site (overrides applied) -> material -> scene; writes nothing
 //   execute_run()  solver -> plan printout -> run directory -> stepping with probes, snapshots
-//                  and deposit maps -> summary.json
+//                  and deposit maps -> summary.json (run_session.cpp, one function a step)
 //
 // Everything the program does lives here so that tests run a site without spawning a process;
 // main.cpp only parses the command line, installs the signal handlers and maps the outcome to
