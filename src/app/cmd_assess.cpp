@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "assess_dir.hpp"
 #include "commands.hpp"
-#include "run.hpp"
-#include "run_dir_lock.hpp"
+#include "pierflow/driver/assess_dir.hpp"
+#include "pierflow/driver/run.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 
 namespace pierflow::app {
 

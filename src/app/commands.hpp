@@ -9,8 +9,9 @@
 #include <CLI/CLI.hpp>
 
 #include "option_checks.hpp"
-
-#include "run.hpp"
+#include "pierflow/driver/run.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
+#include "stages.hpp"
 
 namespace pierflow::app {
 

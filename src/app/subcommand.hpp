@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "option_checks.hpp"
+#include "stages.hpp"
 
 namespace pierflow::app {
 

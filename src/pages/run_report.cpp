@@ -6,6 +6,7 @@
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/svg.hpp"
 #include "pierflow/report/quantity.hpp"
+#include "pierflow/rundir/layout.hpp"
 #include "summary_rows.hpp"
 
 namespace pierflow::pages {
@@ -678,8 +679,8 @@ void write_run_report(const assess::Assessment& a) {
       report::write_file_atomic(dir / kFiguresDir / name, *svg);
     }
   }
-  report::write_file_atomic(dir / "report.md", run_report_markdown(a));
-  report::write_file_atomic(dir / "report.html", run_report_html(a, fig));
+  report::write_file_atomic(dir / rundir::kReportMarkdownFile, run_report_markdown(a));
+  report::write_file_atomic(dir / rundir::kReportHtmlFile, run_report_html(a, fig));
 }
 
 }  // namespace pierflow::pages

@@ -1,5 +1,6 @@
-// The plan model (src/app/plan.hpp) and its throughput calibration (calibration.hpp): the fit,
-// the store's round trip, the store's location, a real (tiny) calibration and a plan of a scene.
+// The plan model (pierflow/study/plan.hpp) and its throughput calibration (calibration.hpp): the
+// fit, the store's round trip, the store's location, a real (tiny) calibration and a plan of a
+// scene.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,16 +8,16 @@
 #include <fstream>
 #include <numbers>
 
-#include "calibration.hpp"
 #include "pierflow/probe/snapshot_writer.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/vtu.hpp"
 #include "pierflow/site/site.hpp"
-#include "plan.hpp"
+#include "pierflow/study/calibration.hpp"
+#include "pierflow/study/plan.hpp"
 #include "report_scratch_dir.hpp"
 
 using namespace pierflow;
-using namespace pierflow::app;
+using namespace pierflow::study;
 namespace fs = std::filesystem;
 
 namespace {

@@ -1,5 +1,5 @@
-// The study's ladder and tables (src/app/study.hpp): rungs from the options, the convergence of
-// each group, and the CSV, Markdown and SVG files written from a table.
+// The study's ladder and tables (pierflow/study/study.hpp): rungs from the options, the convergence
+// of each group, and the CSV, Markdown and SVG files written from a table.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,11 +9,12 @@
 #include <fmt/format.h>
 
 #include "pierflow/report/atomic_file.hpp"
+#include "pierflow/study/study.hpp"
 #include "report_scratch_dir.hpp"
-#include "study.hpp"
 
 using namespace pierflow;
-using namespace pierflow::app;
+using namespace pierflow::driver;
+using namespace pierflow::study;
 namespace fs = std::filesystem;
 
 namespace {
