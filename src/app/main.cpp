@@ -57,6 +57,9 @@ int report_outcome(const app::RunOutcome& outcome) {
       break;
   }
   fmt::print("results: {}\nsummary: {}\n", outcome.run_dir.string(), outcome.summary_path.string());
+  if (!outcome.resume_command.empty()) {
+    fmt::print(std::cerr, "to resume: {}\n", outcome.resume_command);
+  }
   if (outcome.verdict == assess::Outcome::not_assessed) {
     fmt::print(std::cerr, "pierflow: not assessed: {}\n", outcome.verdict_why);
   }
@@ -159,7 +162,8 @@ int main(int argc, char** argv) {
                     "replace a completed run in the run directory (refused without it)");
   CLI::Option* checkpoint_option = run->add_option(
       "--checkpoint-every", checkpoint_min,
-      "wall-clock minutes between checkpoints, 0 = none (default 10; a signal always writes one)");
+      "wall-clock minutes between checkpoints, 0 = none (default 3, longer for a checkpoint slow "
+      "to write; a signal always writes one)");
   run->add_flag("--yes", request.confirmed,
                 "run even when the run is estimated at more than 6 h or 10 GB of output");
   run->add_option("--resume", resume_dir, "continue the stopped run in RUN_DIR from its checkpoint")

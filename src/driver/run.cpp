@@ -19,6 +19,7 @@
 #include "pierflow/report/json.hpp"
 #include "pierflow/rundir/layout.hpp"
 #include "pierflow/rundir/run_dir.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 #include "pierflow/site/resolution.hpp"
 
 namespace pierflow::driver {
@@ -217,7 +218,23 @@ site::Site requested_site(const RunRequest& request) {
   return site;
 }
 
+std::string resume_command(const fs::path& run_dir) {
+  const std::string dir = run_dir.string();
+  const bool plain = !dir.empty() && dir.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
+                                                           "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                           "0123456789_-./+,:@%=") ==
+                                         std::string::npos;
+  if (plain) return "pierflow run --resume " + dir;
+  std::string quoted = "'";
+  for (const char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return "pierflow run --resume " + quoted + "'";
+}
+
 PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides) {
+  // A run still writing the directory holds its lock: say so, whatever it has written yet.
+  if (fs::is_directory(run_dir)) {
+    const rundir::RunDirLock probe(run_dir);  // throws when another process holds it
+  }
   const fs::path checkpoint_file = run_dir / rundir::kCheckpointFile;
   if (!fs::exists(checkpoint_file)) {
     const bool complete = fs::exists(run_dir / rundir::kSummaryFile) &&

@@ -227,7 +227,8 @@ class RunSession {
         // On a terminal, the set-up of a large scene shows what it is doing (progress.hpp).
         stages_(control.progress_style == ProgressStyle::terminal ? control.progress : nullptr),
         checkpoint_interval_s_(
-            60.0 * run.request.checkpoint_interval_min.value_or(kDefaultCheckpointInterval_min)) {}
+            60.0 * run.request.checkpoint_interval_min.value_or(kDefaultCheckpointInterval_min)),
+        next_checkpoint_s_(checkpoint_interval_s_) {}
 
   // Builds the solver and, for a resumed run, restores the checkpoint's state into it. Throws
   // InputError for a scene the solver rejects or a checkpoint that does not fit.
@@ -257,7 +258,7 @@ class RunSession {
   bool checkpoint_due() const {
     return checkpoint_interval_s_ > 0.0 &&
            std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >=
-               checkpoint_interval_s_;
+               next_checkpoint_s_;
   }
 
   // Writes site.yaml and parameters.json (a new run only: a resumed run keeps its first
@@ -302,6 +303,7 @@ class RunSession {
   std::optional<probe::SnapshotWriter> snapshots_;
   std::optional<ProgressReporter> progress_;
   const double checkpoint_interval_s_;
+  double next_checkpoint_s_;  // the interval, lengthened for a checkpoint slow to write
   Clock::time_point last_checkpoint_;
 };
 
@@ -391,6 +393,11 @@ RunOutcome RunSession::run() {
   outcome_.steps = solver_->steps();
   outcome_.sim_time_s = solver_->time();
   outcome_.wall_time_s = wall_time_s();
+  const bool resumable = outcome_.status == RunStatus::interrupted ||
+                         (outcome_.status == RunStatus::failed && !outcome_.verdict);
+  if (resumable && fs::exists(run_.run_dir / rundir::kCheckpointFile)) {
+    outcome_.resume_command = resume_command(run_.run_dir);
+  }
   return outcome_;
 }
 
@@ -465,6 +472,7 @@ void RunSession::step() {
 }
 
 void RunSession::save_checkpoint() {
+  const Clock::time_point began = Clock::now();
   if (sampler_) sampler_->sync();
   RunCheckpoint c;
   c.request = run_.request;
@@ -480,6 +488,8 @@ void RunSession::save_checkpoint() {
   c.solver_state = std::move(state).str();
   write_checkpoint(run_.run_dir, c);
   last_checkpoint_ = Clock::now();
+  const double written_s = std::chrono::duration<double>(last_checkpoint_ - began).count();
+  next_checkpoint_s_ = std::max(checkpoint_interval_s_, kCheckpointCostFactor * written_s);
 }
 
 void RunSession::finish() {

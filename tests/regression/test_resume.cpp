@@ -23,6 +23,7 @@
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/rundir/layout.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 
 using namespace pierflow;
 namespace fs = std::filesystem;
@@ -222,8 +223,53 @@ TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
   expect_same_run_directories(reference(), dir);
 }
 
+// The program stopped by SIGINT ends by printing the command that resumes it, and that command
+// finishes the run.
+TEST(ResumeProgram, AnInterruptedRunPrintsTheCommandThatResumesIt) {
+  report::test::ScratchDir scratch;
+  const fs::path dir = scratch / "run";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::freopen((scratch / "first.txt").c_str(), "w", stdout);
+    ::freopen((scratch / "first-err.txt").c_str(), "w", stderr);
+    const std::string duration = std::to_string(kDuration_s);
+    ::execl(PIERFLOW_BINARY, PIERFLOW_BINARY, "run", kSite.c_str(), "--duration", duration.c_str(),
+            "--threads", "1", "--out", dir.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Stop it once it is stepping (its first summary is written before the first step).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(dir / rundir::kSummaryFile) && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) != 130) GTEST_SKIP() << "the run ended before the signal came";
+  const std::string err = report::read_file(scratch / "first-err.txt");
+  const std::string expected = "to resume: pierflow run --resume " + dir.string() + "\n";
+  ASSERT_NE(err.find(expected), std::string::npos) << err;
+  EXPECT_EQ(run_program("run --resume '" + dir.string() + "' --threads 1", scratch), 0)
+      << report::read_file(scratch / "stderr.txt");
+  EXPECT_EQ(report::read_file(scratch / "stderr.txt").find("to resume:"), std::string::npos);
+}
+
 TEST(ResumeProgram, RefusesWhatCannotBeResumed) {
   report::test::ScratchDir scratch;
+  // A run still writing its directory (here: this process holds its lock) is named as such,
+  // not as a directory without a checkpoint.
+  fs::create_directories(scratch / "live");
+  {
+    const rundir::RunDirLock live(scratch / "live");
+    EXPECT_EQ(run_program("run --resume live", scratch), 2);
+    EXPECT_NE(report::read_file(scratch / "stderr.txt")
+                  .find("another pierflow process is writing this run directory"),
+              std::string::npos)
+        << report::read_file(scratch / "stderr.txt");
+  }
   // No checkpoint at all.
   fs::create_directories(scratch / "empty");
   EXPECT_EQ(run_program("run --resume empty", scratch), 2);

@@ -314,6 +314,16 @@ TEST(RunSite, InterruptedRunKeepsWhatItWroteAndSaysSo) {
   const report::CsvSeries series = report::read_csv_series(outcome.run_dir / "series.csv");
   EXPECT_GT(series.rows(), 5u);
   EXPECT_FALSE(fs::exists(outcome.run_dir / "series.csv.partial"));
+  EXPECT_EQ(outcome.resume_command, driver::resume_command(outcome.run_dir));
+}
+
+// The resume command quotes a directory a shell would split or expand.
+TEST(RunSite, ResumeCommandIsQuotedForTheShell) {
+  EXPECT_EQ(driver::resume_command("runs/gully-a-quick"),
+            "pierflow run --resume runs/gully-a-quick");
+  EXPECT_EQ(driver::resume_command("runs/my site"), "pierflow run --resume 'runs/my site'");
+  EXPECT_EQ(driver::resume_command("runs/it's"), "pierflow run --resume 'runs/it'\\''s'");
+  EXPECT_EQ(driver::resume_command("runs/$HOME"), "pierflow run --resume 'runs/$HOME'");
 }
 
 TEST(RunSite, InstabilityStopsWithItsMessage) {

@@ -66,7 +66,14 @@ struct RunRequest {
   bool confirmed = false;
 };
 
-inline constexpr double kDefaultCheckpointInterval_min = 10.0;
+// A killed run loses at most this much, and the checkpoints cost little: the interval grows to
+// kCheckpointCostFactor times the time the last checkpoint took to write, so that writing them
+// takes at most about 2 % of the wall time of a large run (docs/running.md).
+inline constexpr double kDefaultCheckpointInterval_min = 3.0;
+inline constexpr double kCheckpointCostFactor = 50.0;
+
+// `pierflow run --resume <run_dir>`, the directory quoted for a POSIX shell where it needs it.
+std::string resume_command(const std::filesystem::path& run_dir);
 
 struct RunCheckpoint;  // checkpoint.hpp
 
@@ -147,6 +154,9 @@ struct RunOutcome {
   // not complete, or an assessment that failed.
   std::optional<assess::Outcome> verdict;
   std::string verdict_why;  // why it is not assessed
+  // For a run that stopped before its end with its checkpoint on disk (interrupted, or failed
+  // while writing its outputs): the command that continues it; empty otherwise.
+  std::string resume_command;
 };
 
 int exit_code(RunStatus status);
