@@ -20,7 +20,7 @@ extern "C" void on_batch_stop(int signal_number) {
 
 struct BatchOptions {
   std::vector<std::string> sites;
-  std::string out, shard, preset, closure;
+  std::string out, shard, preset, closure, resume;
   double dx_m = 0.0, duration_s = 0.0, alpha = 0.0;
   int threads = 0;
   bool force = false;
@@ -35,8 +35,9 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
   CLI::App* cmd = cli.add_subcommand(
       "batch", "run and assess a portfolio of sites; one index page links the reports");
   auto o = std::make_shared<BatchOptions>();
-  cmd->add_option("SITE", o->sites, "site files (YAML)")->required()->expected(1, -1);
-  cmd->add_option("--out", o->out, "directory for the run directories and the index")->required();
+  CLI::Option* sites = cmd->add_option("SITE", o->sites, "site files (YAML)")->expected(1, -1);
+  CLI::Option* out =
+      cmd->add_option("--out", o->out, "directory for the run directories and the index");
   o->shard_option = cmd->add_option(
       "--shard", o->shard, "i/n: run only the i-th of n deterministic subsets (1 <= i <= n)");
   o->preset_option = cmd->add_option("--preset", o->preset, "resolution preset for every site")
@@ -54,10 +55,19 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
                         ->check(in_range(0.0, 1.0));
   cmd->add_option("--threads", o->threads, "OpenMP threads")->check(positive());
   cmd->add_flag("--force", o->force, "replace the completed runs of the sites in DIR");
-  cmd->add_flag("--yes", o->confirmed,
-                "run every site even when its run is estimated at more than 6 h or 10 GB");
+  CLI::Option* yes = cmd->add_flag(
+      "--yes", o->confirmed,
+      "run every site even when its run is estimated at more than 6 h or 10 GB");
+  CLI::Option* force = cmd->get_option("--force");
+  cmd->add_option("--resume", o->resume,
+                  "continue the stopped batch in DIR: completed sites kept, stopped runs resumed")
+      ->excludes(sites, out, o->shard_option, o->preset_option, o->dx_option, o->duration_option,
+                 o->closure_option, o->alpha_option, force, yes);
   cmd->callback([o, &exit_code] {
     exit_code = run_command_body<InputError>([&] {
+      if (o->resume.empty() && (o->sites.empty() || o->out.empty())) {
+        throw InputError("batch: give the site files and --out, or --resume DIR");
+      }
       BatchRequest request;
       for (const std::string& s : o->sites) request.sites.emplace_back(s);
       request.out_dir = o->out;
@@ -74,6 +84,11 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       request.overrides.threads = o->threads;
       request.overrides.force = o->force;
       request.overrides.confirmed = o->confirmed;
+      if (!o->resume.empty()) {
+        RunRequest threads;
+        threads.threads = o->threads;
+        request = resume_batch(o->resume, threads);
+      }
       struct sigaction action {};
       action.sa_handler = on_batch_stop;
       sigemptyset(&action.sa_mask);

@@ -4,8 +4,8 @@
 // full).
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 namespace pierflow::app {
 

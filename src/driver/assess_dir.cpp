@@ -76,8 +76,8 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
     fmt::print(out,
                "  pier base:     peak shear {} at t = {:.3g} s; peak overturning moment {} at "
                "t = {:.3g} s, resultant {} above the base\n",
-               pages::format_force(f.shear_peak_N), f.shear_peak_time_s, report::format_moment(f.moment_peak_N_m),
-               f.moment_peak_time_s,
+               pages::format_force(f.shear_peak_N), f.shear_peak_time_s,
+               report::format_moment(f.moment_peak_N_m), f.moment_peak_time_s,
                f.peak_height_m ? fmt::format("{:.3g} m", *f.peak_height_m) : "-");
   }
   const assess::DesignLoads& d = p.design;

@@ -12,6 +12,8 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/report/quantity.hpp"
+#include "pierflow/rundir/layout.hpp"
+#include "pierflow/rundir/run_dir.hpp"
 
 namespace pierflow::driver {
 namespace fs = std::filesystem;
@@ -80,17 +82,129 @@ std::string outcome_line(const pages::BatchEntry& e, int code) {
                      error.empty() ? "" : ": ", error);
 }
 
+// The index's figures of a completed, assessed run from its summary.json.
+void entry_from_summary(pages::BatchEntry& e, const nlohmann::json& summary) {
+  e.status = "complete";
+  if (!summary.contains("verdict")) return;  // a scene without piers: nothing assessed
+  e.verdict = summary.at("verdict").at("outcome").get<std::string>();
+  if (e.verdict == "not assessed") {
+    e.status = "not assessed";
+    e.error = summary.at("verdict").value("why", std::string());
+    return;
+  }
+  for (const nlohmann::json& c : summary.at("verdict").at("failing")) {
+    e.failing.push_back(c.at("check").get<std::string>() + ", " + c.at("pier").get<std::string>());
+  }
+  const auto number = [](const nlohmann::json& v) {
+    return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
+  };
+  e.peak_N = summary.at("loads").at("peak_N").get<double>();
+  e.static_N = number(summary.at("loads").at("static_N"));
+  e.net_peak_N = summary.at("net_loads").at("peak_N").get<double>();
+  e.net_static_N = number(summary.at("net_loads").at("static_N"));
+  const nlohmann::json& pier_loads = summary.at("pier_loads");
+  if (pier_loads.at("available").get<bool>()) {
+    e.moment_peak_N_m = pier_loads.at("overturning_moment").at("peak_N_m").get<double>();
+  }
+  e.blockage = summary.at("risk").at("blockage").get<std::string>();
+}
+
+// Runs one site of the batch and fills its entry; returns the site's exit code.
+int run_one(const PreparedRun& prepared, std::ostream& err, const std::atomic<int>* stop_signal,
+            pages::BatchEntry& e) {
+  RunControl control;
+  control.progress = &err;
+  control.progress_style = ProgressStyle::lines;
+  control.stop_signal = stop_signal;
+  const RunOutcome outcome = execute_run(prepared, control);
+  e.status = outcome.status == RunStatus::complete ? "complete" : "failed";
+  e.error = outcome.error;
+  if (outcome.status == RunStatus::interrupted) e.status = "interrupted";
+  if (outcome.status == RunStatus::complete && outcome.verdict) {
+    // execute_run() assessed the completed run; the index takes its figures from there.
+    entry_from_summary(e, report::read_json_file(outcome.summary_path));
+  }
+  return exit_code(outcome);
+}
+
+// `text` as one word of a POSIX shell: as it is when it needs no quoting, else in single quotes.
+std::string shell_word(const std::string& text) {
+  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_-./+,:@%=") == std::string::npos) {
+    return text;
+  }
+  std::string quoted = "'";
+  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+nlohmann::json overrides_json(const RunRequest& r) {
+  const auto optional = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  return {
+      {"preset",
+       r.preset ? nlohmann::json(std::string(site::to_string(*r.preset))) : nlohmann::json()},
+      {"dx_m", optional(r.dx_m)},
+      {"duration_s", optional(r.duration_s)},
+      {"closure",
+       r.closure ? nlohmann::json(std::string(site::to_string(*r.closure))) : nlohmann::json()},
+      {"artificial_viscosity_alpha", optional(r.artificial_viscosity_alpha)},
+      {"threads", r.threads},
+      {"confirmed", r.confirmed},
+  };
+}
+
+RunRequest overrides_from_json(const nlohmann::json& j) {
+  RunRequest r;
+  const auto optional = [&](const char* key, std::optional<double>& v) {
+    if (j.at(key).is_number()) v = j.at(key).get<double>();
+  };
+  if (j.at("preset").is_string()) {
+    const std::string name = j.at("preset").get<std::string>();
+    for (std::size_t i = 0; i < site::kPresetNames.size(); ++i) {
+      if (site::kPresetNames[i] == name) r.preset = static_cast<site::Preset>(i);
+    }
+    if (!r.preset) throw InputError(fmt::format("unknown preset '{}'", name));
+  }
+  optional("dx_m", r.dx_m);
+  optional("duration_s", r.duration_s);
+  if (j.at("closure").is_string()) r.closure = parse_closure(j.at("closure"), "closure");
+  optional("artificial_viscosity_alpha", r.artificial_viscosity_alpha);
+  r.threads = j.at("threads").get<int>();
+  r.confirmed = j.at("confirmed").get<bool>();
+  return r;
+}
+
+// out_dir/batch.json: the sites this batch (or shard) runs, as given and the directory they are
+// read against, and the overrides; what `--resume` continues.
+void write_batch_file(const BatchRequest& request, const std::vector<fs::path>& sites,
+                      const std::string& shard_label) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const fs::path& s : sites) list.push_back(s.string());
+  const nlohmann::json batch = {
+      {"format", 1},
+      {"base_dir", fs::current_path().string()},
+      {"sites", list},
+      {"shard", shard_label.empty() ? nlohmann::json() : nlohmann::json(shard_label)},
+      {"overrides", overrides_json(request.overrides)}};
+  report::write_json_file(request.out_dir / kBatchFile, batch);
+}
+
 }  // namespace
 
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal) {
   const std::vector<fs::path> sites =
-      request.shard ? shard_sites(request.sites, *request.shard) : request.sites;
-  const std::map<std::string, std::vector<fs::path>> shared = shared_run_dirs(request);
+      request.resume || !request.shard ? request.sites : shard_sites(request.sites, *request.shard);
+  // A resumed batch refused its shared run directories when it began.
+  const std::map<std::string, std::vector<fs::path>> shared =
+      request.resume ? std::map<std::string, std::vector<fs::path>>{} : shared_run_dirs(request);
   const std::string shard_label =
       request.shard ? fmt::format("{}/{}", request.shard->index, request.shard->count) : "";
-  fmt::print(out, "pierflow batch: {} site(s){}\n", sites.size(),
-             shard_label.empty() ? "" : " in shard " + shard_label);
+  fmt::print(out, "pierflow batch: {} site(s){}{}\n", sites.size(),
+             shard_label.empty() ? "" : " in shard " + shard_label,
+             request.resume ? ", continued" : "");
+  fs::create_directories(request.out_dir);
+  if (!request.resume) write_batch_file(request, sites, shard_label);
   std::vector<pages::BatchEntry> entries;
   int code = kExitOk;
   for (const fs::path& site : sites) {
@@ -107,56 +221,37 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
     int site_code = kExitOk;
     try {
       RunRequest r = request.overrides;
-      r.site_file = site;
+      r.site_file =
+          site.is_relative() && !request.base_dir.empty() ? request.base_dir / site : site;
       r.out_dir.reset();
-      PreparedRun prepared = prepare_run(r);
-      prepared.run_dir = request.out_dir / prepared.run_dir.filename();
-      if (const auto s = shared.find(prepared.run_dir.filename().string()); s != shared.end()) {
-        std::vector<std::string> files;
-        for (const fs::path& f : s->second) files.push_back(f.string());
-        throw InputError(fmt::format(
-            "{}: site.name '{}' gives the run directory {}, which the batch's sites {} would all "
-            "write; give each site a name of its own",
-            site.string(), prepared.site.name, prepared.run_dir.string(), fmt::join(files, ", ")));
-      }
-      e.site_name = prepared.site.name;
-      e.run_dir = prepared.run_dir.filename();
-      fmt::print(out, "== {} ({}) -> {}\n", prepared.site.name, site.string(),
-                 prepared.run_dir.string());
-      out.flush();
-      RunControl control;
-      control.progress = &err;
-      control.progress_style = ProgressStyle::lines;
-      control.stop_signal = stop_signal;
-      const RunOutcome outcome = execute_run(prepared, control);
-      site_code = exit_code(outcome);
-      e.status = outcome.status == RunStatus::complete ? "complete" : "failed";
-      e.error = outcome.error;
-      if (outcome.status == RunStatus::interrupted) e.status = "interrupted";
-      if (outcome.verdict == assess::Outcome::not_assessed) {
-        e.status = "not assessed";
-        e.error = outcome.verdict_why;
-      }
-      if (outcome.status == RunStatus::complete && outcome.verdict) {
-        // execute_run() assessed the completed run; the index takes its figures from there.
-        const nlohmann::json summary = report::read_json_file(outcome.summary_path);
-        e.verdict = summary.at("verdict").at("outcome").get<std::string>();
-        for (const nlohmann::json& c : summary.at("verdict").at("failing")) {
-          e.failing.push_back(c.at("check").get<std::string>() + ", " +
-                              c.at("pier").get<std::string>());
+      const fs::path run_dir = request.out_dir / default_run_dir_name(r);
+      if (request.resume && rundir::holds_completed_run(run_dir)) {
+        // done before the batch stopped: its figures as its summary has them
+        e.site_name = requested_site(r).name;
+        e.run_dir = run_dir.filename();
+        entry_from_summary(e, rundir::read_summary(run_dir));
+        site_code = e.verdict == "not assessed" ? kExitNotAssessed : kExitOk;
+        fmt::print(out, "== {} ({}) -> {}: completed before, kept\n", e.site_name, site.string(),
+                   run_dir.string());
+      } else {
+        const bool continued = request.resume && fs::exists(run_dir / rundir::kCheckpointFile);
+        PreparedRun prepared =
+            continued ? prepare_resume(run_dir, request.overrides) : prepare_run(r);
+        prepared.run_dir = run_dir;
+        if (const auto s = shared.find(run_dir.filename().string()); s != shared.end()) {
+          std::vector<std::string> files;
+          for (const fs::path& f : s->second) files.push_back(f.string());
+          throw InputError(fmt::format(
+              "{}: site.name '{}' gives the run directory {}, which the batch's sites {} would "
+              "all write; give each site a name of its own",
+              site.string(), prepared.site.name, run_dir.string(), fmt::join(files, ", ")));
         }
-        const auto number = [](const nlohmann::json& v) {
-          return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
-        };
-        e.peak_N = summary.at("loads").at("peak_N").get<double>();
-        e.static_N = number(summary.at("loads").at("static_N"));
-        e.net_peak_N = summary.at("net_loads").at("peak_N").get<double>();
-        e.net_static_N = number(summary.at("net_loads").at("static_N"));
-        const nlohmann::json& pier_loads = summary.at("pier_loads");
-        if (pier_loads.at("available").get<bool>()) {
-          e.moment_peak_N_m = pier_loads.at("overturning_moment").at("peak_N_m").get<double>();
-        }
-        e.blockage = summary.at("risk").at("blockage").get<std::string>();
+        e.site_name = prepared.site.name;
+        e.run_dir = run_dir.filename();
+        fmt::print(out, "== {} ({}) -> {}{}\n", prepared.site.name, site.string(), run_dir.string(),
+                   continued ? ", resumed from its checkpoint" : "");
+        out.flush();
+        site_code = run_one(prepared, err, stop_signal, e);
       }
     } catch (const site::SiteError& ex) {
       e.status = "failed";
@@ -182,13 +277,41 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
     out.flush();
     entries.push_back(std::move(e));
   }
-  fs::create_directories(request.out_dir);
   const std::string index =
       request.shard ? fmt::format("index-{}-of-{}", request.shard->index, request.shard->count)
                     : "index";
   pages::write_batch_index(entries, shard_label, request.out_dir, index);
   fmt::print(out, "index: {}\n", (request.out_dir / (index + ".html")).string());
+  if (stop_signal && stop_signal->load() != 0) {
+    fmt::print(err, "to resume the batch: pierflow batch --resume {}\n",
+               shell_word(request.out_dir.string()));
+  }
   return code;
+}
+
+BatchRequest resume_batch(const fs::path& dir, const RunRequest& overrides) {
+  const fs::path file = dir / kBatchFile;
+  if (!fs::is_regular_file(file)) {
+    throw InputError(
+        fmt::format("{}: holds no {}, so there is no batch to resume", dir.string(), kBatchFile));
+  }
+  try {
+    const nlohmann::json j = report::read_json_file(file);
+    BatchRequest request;
+    request.resume = true;
+    request.out_dir = dir;
+    request.base_dir = j.at("base_dir").get<std::string>();
+    for (const nlohmann::json& s : j.at("sites")) request.sites.emplace_back(s.get<std::string>());
+    if (j.at("shard").is_string()) request.shard = parse_shard(j.at("shard").get<std::string>());
+    request.overrides = overrides_from_json(j.at("overrides"));
+    if (overrides.threads > 0) request.overrides.threads = overrides.threads;
+    return request;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(
+        fmt::format("{}: not a batch file this pierflow reads ({})", file.string(), e.what()));
+  }
 }
 
 }  // namespace pierflow::driver

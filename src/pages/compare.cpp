@@ -197,7 +197,8 @@ void write_batch_index(const std::vector<BatchEntry>& entries, const std::string
     const std::string moment =
         e.moment_peak_N_m && assessed ? report::format_moment(*e.moment_peak_N_m) : "-";
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      markdown_cell(site), markdown_cell(status), markdown_cell(verdict), force(e.peak_N), static_text(e.static_N), force(e.net_peak_N),
+                      markdown_cell(site), markdown_cell(status), markdown_cell(verdict),
+                      force(e.peak_N), static_text(e.static_N), force(e.net_peak_N),
                       static_text(e.net_static_N), moment, e.blockage.empty() ? "-" : e.blockage,
                       has_report ? "[report](" + link + ")" : "-");
     html += fmt::format(

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include <fmt/format.h>
@@ -14,7 +15,8 @@ namespace {
 // print as 1e+03 N, so it reads in kN).
 UnitScale scale_as_printed(double value, std::string_view unit, int digits) {
   if (!std::isfinite(value)) return unit_scale(value, unit);
-  return unit_scale(std::stod(fmt::format("{:.{}g}", value, digits)), unit);
+  // strtod, not stod: a subnormal value reads back without an exception
+  return unit_scale(std::strtod(fmt::format("{:.{}g}", value, digits).c_str(), nullptr), unit);
 }
 
 }  // namespace
@@ -33,8 +35,8 @@ std::string format_quantity(double value, std::string_view unit, int digits) {
 
 std::string format_range(double low, double high, std::string_view unit, int digits) {
   const UnitScale u = scale_as_printed(std::max(std::abs(low), std::abs(high)), unit, digits);
-  return fmt::format("{:.{}g} to {:.{}g} {}", low / u.per_unit, digits, high / u.per_unit,
-                     digits, u.name);
+  return fmt::format("{:.{}g} to {:.{}g} {}", low / u.per_unit, digits, high / u.per_unit, digits,
+                     u.name);
 }
 
 }  // namespace pierflow::report

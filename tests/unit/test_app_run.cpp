@@ -444,7 +444,9 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   for (std::string line; std::getline(lines, line);) {
     if (line.empty() || line[0] != '|') continue;
     int bars = 0;
-    for (std::size_t i = 0; i < line.size(); ++i) bars += line[i] == '|' && (i == 0 || line[i - 1] != '\\');
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      bars += line[i] == '|' && (i == 0 || line[i - 1] != '\\');
+    }
     EXPECT_EQ(bars, 11) << line;
     ++rows;
   }
@@ -458,6 +460,72 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
   text = out.str();
   EXPECT_NE(text.find("\n   " + tiny + ": not assessed (exit code 4): "), std::string::npos)
       << text;
+}
+
+// A batch stopped part way is continued by `batch --resume DIR`: a site completed before is kept
+// as it is, a stopped run resumes from its checkpoint, a site not yet run is run; the index then
+// lists all of them.
+TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
+  ScratchDir dir;
+  const std::string tiny = report::read_file(kSite);
+  const auto named = [&](const std::string& name) {
+    std::string text = tiny;
+    text.replace(text.find("name: tiny-tank"), 15, "name: " + name);
+    report::write_file_atomic(dir / (name + ".yaml"), text);
+    return dir / (name + ".yaml");
+  };
+  driver::BatchRequest request;
+  request.sites = {named("kept"), named("stopped"), named("fresh")};
+  request.out_dir = dir / "out";
+  request.overrides.duration_s = 0.01;
+  request.overrides.threads = 1;
+  std::ostringstream out, err;
+  const std::atomic<int> stop{SIGINT};  // before the first site: every site not run
+  EXPECT_EQ(driver::run_batch(request, out, err, &stop), driver::kExitInterrupted);
+  EXPECT_NE(err.str().find("to resume the batch: pierflow batch --resume " +
+                           (dir / "out").string()),
+            std::string::npos)
+      << err.str();
+  ASSERT_TRUE(fs::exists(dir / "out" / driver::kBatchFile));
+  // As if the batch had run the first site and stopped in the second.
+  driver::RunRequest one = request.overrides;
+  one.site_file = dir / "kept.yaml";
+  one.out_dir = dir / "out" / "kept-dx0.02";
+  ASSERT_EQ(driver::run_site(one, {}).status, driver::RunStatus::complete);
+  const std::string kept_summary = report::read_file(dir / "out" / "kept-dx0.02" / "summary.json");
+  one.site_file = dir / "stopped.yaml";
+  one.out_dir = dir / "out" / "stopped-dx0.02";
+  std::atomic<int> halt{0};
+  driver::RunControl control;
+  control.stop_signal = &halt;
+  control.observer = [&](const sph::Solver& solver) {
+    if (solver.steps() == 5) halt.store(SIGINT);
+  };
+  ASSERT_EQ(driver::execute_run(driver::prepare_run(one), control).status,
+            driver::RunStatus::interrupted);
+
+  driver::RunRequest threads;
+  threads.threads = 1;
+  const driver::BatchRequest again = driver::resume_batch(dir / "out", threads);
+  EXPECT_TRUE(again.resume);
+  EXPECT_EQ(again.sites.size(), 3u);
+  std::ostringstream out2, err2;
+  EXPECT_EQ(driver::run_batch(again, out2, err2, nullptr), driver::kExitNotAssessed)
+      << err2.str();  // 0.01 s: complete, the flow not at the pier
+  const std::string text = out2.str();
+  EXPECT_NE(text.find("kept-dx0.02: completed before, kept"), std::string::npos) << text;
+  EXPECT_NE(text.find("stopped-dx0.02, resumed from its checkpoint"), std::string::npos) << text;
+  EXPECT_NE(text.find("fresh-dx0.02\n"), std::string::npos) << text;
+  EXPECT_EQ(report::read_file(dir / "out" / "kept-dx0.02" / "summary.json"), kept_summary);
+  EXPECT_TRUE(rundir::holds_completed_run(dir / "out" / "stopped-dx0.02"));
+  EXPECT_TRUE(rundir::holds_completed_run(dir / "out" / "fresh-dx0.02"));
+  const std::string index = report::read_file(dir / "out" / "index.md");
+  for (const char* site : {"kept", "stopped", "fresh"}) {
+    EXPECT_NE(index.find(std::string(" (") + site + ") | not assessed: "), std::string::npos)
+        << site << "\n" << index;
+  }
+  // Nothing to resume where no batch ran.
+  EXPECT_THROW(driver::resume_batch(dir.path(), threads), driver::InputError);
 }
 
 TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {

@@ -46,6 +46,7 @@ TEST(Quantity, ForcesMomentsAndPressuresReadInTheirEngineeringUnit) {
   EXPECT_EQ(format_force_range(36370.0, 85570.0, 4), "36.37 to 85.57 kN");
   EXPECT_EQ(format_force_range(500.0, 1500.0), "0.5 to 1.5 kN");
   EXPECT_EQ(format_moment(2.5e4), "25 kN m");
+  EXPECT_NO_THROW(format_force(5e-324));  // a subnormal force near zero
   EXPECT_EQ(unit_scale(3e5, "Pa").name, "kPa");
   EXPECT_EQ(unit_scale(3e5, "Pa").per_unit, 1e3);
 }

@@ -24,12 +24,25 @@ Shard parse_shard(const std::string& text);
 std::vector<std::filesystem::path> shard_sites(std::vector<std::filesystem::path> sites,
                                                const Shard& shard);
 
+// What a batch was asked to run, kept in its --out directory so that `pierflow batch --resume
+// DIR` continues it (docs/running.md).
+inline constexpr const char* kBatchFile = "batch.json";
+
 struct BatchRequest {
   std::vector<std::filesystem::path> sites;
   std::filesystem::path out_dir;
   std::optional<Shard> shard;
   RunRequest overrides;  // preset, dx, duration, closure, artificial viscosity, threads, force
+  // Set by resume_batch(): `sites` are already the shard's, a relative one read against
+  // `base_dir`; a site whose run directory holds a completed run is taken as it is, one with a
+  // checkpoint is resumed, any other is run.
+  bool resume = false;
+  std::filesystem::path base_dir;
 };
+
+// The batch that `dir` holds, as its batch.json recorded it, to be continued; of `overrides`
+// only threads counts. Throws InputError when `dir` holds no batch.json or an unreadable one.
+BatchRequest resume_batch(const std::filesystem::path& dir, const RunRequest& overrides);
 
 // Runs and assesses every site of the shard into out_dir/<site>-<resolution>/ and writes
 // out_dir/index.html (index-<i>-of-<n>.html for a shard). Sites whose site.name another site
@@ -37,7 +50,9 @@ struct BatchRequest {
 // directory is written twice. Returns the exit code: 0 when every site completed and was
 // assessed, else the first non-zero code of a site (4 for one the flow did not reach, 2 for a
 // site refused, such as one whose run directory holds a completed run without
-// overrides.force; 130 when an interruption left sites not run).
+// overrides.force; 130 when an interruption left sites not run). Before the first site it
+// writes out_dir/batch.json (not when resuming); an interrupted batch ends by printing the
+// command that continues it.
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal);
 
