@@ -127,17 +127,6 @@ int run_one(const PreparedRun& prepared, std::ostream& err, const std::atomic<in
   return exit_code(outcome);
 }
 
-// `text` as one word of a POSIX shell: as it is when it needs no quoting, else in single quotes.
-std::string shell_word(const std::string& text) {
-  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                              "0123456789_-./+,:@%=") == std::string::npos) {
-    return text;
-  }
-  std::string quoted = "'";
-  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 nlohmann::json overrides_json(const RunRequest& r) {
   const auto optional = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   return {

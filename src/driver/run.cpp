@@ -218,16 +218,18 @@ site::Site requested_site(const RunRequest& request) {
   return site;
 }
 
-std::string resume_command(const fs::path& run_dir) {
-  const std::string dir = run_dir.string();
-  const bool plain = !dir.empty() && dir.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
-                                                           "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                           "0123456789_-./+,:@%=") ==
-                                         std::string::npos;
-  if (plain) return "pierflow run --resume " + dir;
+std::string shell_word(const std::string& text) {
+  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_-./+,:@%=") == std::string::npos) {
+    return text;
+  }
   std::string quoted = "'";
-  for (const char c : dir) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return "pierflow run --resume " + quoted + "'";
+  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string resume_command(const fs::path& run_dir) {
+  return "pierflow run --resume " + shell_word(run_dir.string());
 }
 
 PreparedRun prepare_resume(const fs::path& run_dir, const RunRequest& overrides) {

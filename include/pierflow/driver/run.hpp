@@ -72,7 +72,9 @@ struct RunRequest {
 inline constexpr double kDefaultCheckpointInterval_min = 3.0;
 inline constexpr double kCheckpointCostFactor = 50.0;
 
-// `pierflow run --resume <run_dir>`, the directory quoted for a POSIX shell where it needs it.
+// `text` as one word of a POSIX shell: as it is when it needs no quoting, else in single quotes.
+std::string shell_word(const std::string& text);
+// `pierflow run --resume <run_dir>`, the directory a shell word.
 std::string resume_command(const std::filesystem::path& run_dir);
 
 struct RunCheckpoint;  // checkpoint.hpp
