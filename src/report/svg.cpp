@@ -286,32 +286,39 @@ std::string render_line_plot(const SvgLinePlot& plot) {
   return out;
 }
 
-std::string express_y_in(SvgLinePlot& plot, std::string_view unit) {
+namespace {
+
+// One axis of a line plot: the series' values along it, the markers' coordinate, the rules
+// across it.
+struct Axis {
+  std::vector<double> SvgSeries::*values;
+  double SvgMarker::*coordinate;
+  std::vector<SvgRule> SvgLinePlot::*rules;
+};
+
+std::string express_in(SvgLinePlot& plot, std::string_view unit, const Axis& axis) {
   double largest = 0.0;
-  for (const SvgSeries& s : plot.series) largest = largest_magnitude(s.y, largest);
-  for (const SvgMarker& m : plot.markers) largest = largest_magnitude({m.y}, largest);
-  for (const SvgRule& r : plot.horizontal) largest = largest_magnitude({r.value}, largest);
+  for (const SvgSeries& s : plot.series) largest = largest_magnitude(s.*axis.values, largest);
+  for (const SvgMarker& m : plot.markers)
+    largest = largest_magnitude({m.*axis.coordinate}, largest);
+  for (const SvgRule& r : plot.*axis.rules) largest = largest_magnitude({r.value}, largest);
   const UnitScale u = unit_scale(largest, unit);
   for (SvgSeries& s : plot.series) {
-    for (double& y : s.y) y /= u.per_unit;
+    for (double& v : s.*axis.values) v /= u.per_unit;
   }
-  for (SvgMarker& m : plot.markers) m.y /= u.per_unit;
-  for (SvgRule& r : plot.horizontal) r.value /= u.per_unit;
+  for (SvgMarker& m : plot.markers) m.*axis.coordinate /= u.per_unit;
+  for (SvgRule& r : plot.*axis.rules) r.value /= u.per_unit;
   return u.name;
 }
 
+}  // namespace
+
+std::string express_y_in(SvgLinePlot& plot, std::string_view unit) {
+  return express_in(plot, unit, {&SvgSeries::y, &SvgMarker::y, &SvgLinePlot::horizontal});
+}
+
 std::string express_x_in(SvgLinePlot& plot, std::string_view unit) {
-  double largest = 0.0;
-  for (const SvgSeries& s : plot.series) largest = largest_magnitude(s.x, largest);
-  for (const SvgMarker& m : plot.markers) largest = largest_magnitude({m.x}, largest);
-  for (const SvgRule& r : plot.vertical) largest = largest_magnitude({r.value}, largest);
-  const UnitScale u = unit_scale(largest, unit);
-  for (SvgSeries& s : plot.series) {
-    for (double& x : s.x) x /= u.per_unit;
-  }
-  for (SvgMarker& m : plot.markers) m.x /= u.per_unit;
-  for (SvgRule& r : plot.vertical) r.value /= u.per_unit;
-  return u.name;
+  return express_in(plot, unit, {&SvgSeries::x, &SvgMarker::x, &SvgLinePlot::vertical});
 }
 
 std::string render_colour_map(const SvgColourMap& map) {

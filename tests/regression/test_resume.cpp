@@ -117,6 +117,38 @@ int run_program(const std::string& arguments, const report::test::ScratchDir& di
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Starts `pierflow run` of the tiny tank into `dir` as a child process (standard output and
+// error to first.txt and first-err.txt in `scratch`), with `extra` options; once `file` exists
+// in `dir`, plus `delay`, sends it `signal_number`. Returns the child's wait status.
+int run_and_signal(const report::test::ScratchDir& scratch, const fs::path& dir,
+                   const std::vector<std::string>& extra, const char* file, int signal_number,
+                   std::chrono::milliseconds delay) {
+  const pid_t child = ::fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    ::freopen((scratch / "first.txt").c_str(), "w", stdout);
+    ::freopen((scratch / "first-err.txt").c_str(), "w", stderr);
+    std::vector<std::string> words = {PIERFLOW_BINARY, "run", kSite.string(), "--duration",
+                                      std::to_string(kDuration_s), "--threads", "1", "--out",
+                                      dir.string()};
+    words.insert(words.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    ::execv(PIERFLOW_BINARY, argv.data());
+    ::_exit(127);
+  }
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(dir / file) && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::this_thread::sleep_for(delay);
+  ::kill(child, signal_number);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return status;
+}
+
 }  // namespace
 
 TEST_F(Resume, TwiceInterruptedRunEndsAsTheUninterruptedOne) {
@@ -192,27 +224,11 @@ TEST(ResumeChecks, RefusesWhatTheCheckpointCannotContinueAndDropsStaleReports) {
 TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
   report::test::ScratchDir scratch;
   const fs::path dir = scratch / "run";
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::freopen((scratch / "first.txt").c_str(), "w", stdout);
-    ::freopen((scratch / "first-err.txt").c_str(), "w", stderr);
-    const std::string duration = std::to_string(kDuration_s);
-    // A checkpoint every 0.12 s of wall time (0.002 min): the whole run takes about 0.5 s.
-    ::execl(PIERFLOW_BINARY, PIERFLOW_BINARY, "run", kSite.c_str(), "--duration", duration.c_str(),
-            "--threads", "1", "--checkpoint-every", "0.002", "--out", dir.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Kill soon after the first checkpoint, while the run is still going.
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(dir / rundir::kCheckpointFile) && std::chrono::steady_clock::now() < give_up) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ::kill(child, SIGKILL);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  // A checkpoint every 0.12 s of wall time (0.002 min): the whole run takes about 0.5 s. Killed
+  // soon after the first checkpoint, while the run is still going.
+  const int status = run_and_signal(scratch, dir, {"--checkpoint-every", "0.002"},
+                                    rundir::kCheckpointFile, SIGKILL,
+                                    std::chrono::milliseconds(50));
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
   ASSERT_TRUE(fs::exists(dir / rundir::kCheckpointFile));
   EXPECT_TRUE(fs::exists(dir / "series.csv.partial"));
@@ -228,25 +244,9 @@ TEST_F(Resume, HardKilledProgramResumesToTheSameResult) {
 TEST(ResumeProgram, AnInterruptedRunPrintsTheCommandThatResumesIt) {
   report::test::ScratchDir scratch;
   const fs::path dir = scratch / "run";
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::freopen((scratch / "first.txt").c_str(), "w", stdout);
-    ::freopen((scratch / "first-err.txt").c_str(), "w", stderr);
-    const std::string duration = std::to_string(kDuration_s);
-    ::execl(PIERFLOW_BINARY, PIERFLOW_BINARY, "run", kSite.c_str(), "--duration", duration.c_str(),
-            "--threads", "1", "--out", dir.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Stop it once it is stepping (its first summary is written before the first step).
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(dir / rundir::kSummaryFile) && std::chrono::steady_clock::now() < give_up) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(child, SIGINT);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  // Stopped once it is stepping (its first summary is written before the first step).
+  const int status = run_and_signal(scratch, dir, {}, rundir::kSummaryFile, SIGINT,
+                                    std::chrono::milliseconds(20));
   ASSERT_TRUE(WIFEXITED(status));
   if (WEXITSTATUS(status) != 130) GTEST_SKIP() << "the run ended before the signal came";
   const std::string err = report::read_file(scratch / "first-err.txt");
