@@ -60,8 +60,9 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       "run every site even when its run is estimated at more than 6 h or 10 GB");
   CLI::Option* force = cmd->get_option("--force");
   cmd->add_option("--resume", o->resume,
-                  "continue the stopped batch in DIR: completed sites kept, stopped runs resumed")
-      ->excludes(sites, out, o->shard_option, o->preset_option, o->dx_option, o->duration_option,
+                  "continue the stopped batch (with --shard: shard) in DIR: completed sites kept, "
+                  "stopped runs resumed")
+      ->excludes(sites, out, o->preset_option, o->dx_option, o->duration_option,
                  o->closure_option, o->alpha_option, force, yes);
   cmd->callback([o, &exit_code] {
     exit_code = run_command_body<InputError>([&] {
@@ -87,7 +88,7 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       if (!o->resume.empty()) {
         RunRequest threads;
         threads.threads = o->threads;
-        request = resume_batch(o->resume, threads);
+        request = resume_batch(o->resume, request.shard, threads);
       }
       struct sigaction action {};
       action.sa_handler = on_batch_stop;

@@ -1,4 +1,5 @@
 #include "pierflow/assess/rules.hpp"
+#include "pierflow/report/quantity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,10 +15,6 @@ double opening_over_boulder(const RuleInputs& in) {
 bool boulder_ratio_known(const RuleInputs& in) {
   return in.opening_width_m && in.boulder_m && *in.boulder_m > 0.0;
 }
-std::string kN(double N) {
-  return fmt::format("{:.3g} kN", N / 1000.0);
-}
-
 std::vector<Rule> make_table() {
   std::vector<Rule> t;
   // --- Blockage: each rule adds points; 0 = low, 1-2 = medium, 3 or more = high.
@@ -279,7 +276,7 @@ std::vector<Rule> make_table() {
        [](const RuleInputs& in) {
          return fmt::format(
              "peak load {} on the {} (filtered), flow top {:.3g} m at the impact face ({})",
-             kN(in.peak_N), in.load_on, flow_top(in).governing_m, flow_top_text(flow_top(in)));
+             report::format_force(in.peak_N), in.load_on, flow_top(in).governing_m, flow_top_text(flow_top(in)));
        }});
   t.push_back({"protection-nose", Topic::protection,
                "pier nose square (rectangle) or long axis more than 5 deg off the flow",
@@ -307,7 +304,7 @@ std::vector<Rule> make_table() {
          return fmt::format(
              "design the impact face for a boulder impact of about {} in addition to the "
              "simulated debris load (empirical estimate, not simulated)",
-             kN(*in.boulder_force_N));
+             report::format_force(*in.boulder_force_N));
        },
        [](const RuleInputs& in) {
          return fmt::format("design boulder {:.3g} m at the approach velocity {:.3g} m/s",

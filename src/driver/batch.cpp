@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pierflow/driver/assess_dir.hpp"
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/json.hpp"
 #include "pierflow/report/quantity.hpp"
@@ -44,6 +45,11 @@ std::vector<fs::path> shard_sites(std::vector<fs::path> sites, const Shard& shar
 
 namespace {
 
+// The file of `site` as the batch reads it: against the directory the batch was started in.
+fs::path site_file(const BatchRequest& request, const fs::path& site) {
+  return site.is_relative() && !request.base_dir.empty() ? request.base_dir / site : site;
+}
+
 // The run directories that more than one site of the batch would write (two site files with one
 // site.name), each with its site files. All the batch's sites are read, not only a shard's, so
 // that every shard refuses the same sites; a site file that cannot be read is left to its run.
@@ -51,7 +57,7 @@ std::map<std::string, std::vector<fs::path>> shared_run_dirs(const BatchRequest&
   std::map<std::string, std::vector<fs::path>> by_dir;
   for (const fs::path& site : request.sites) {
     RunRequest r = request.overrides;
-    r.site_file = site;
+    r.site_file = site_file(request, site);
     try {
       by_dir[default_run_dir_name(r)].push_back(site);
     } catch (const std::exception&) {
@@ -138,6 +144,7 @@ nlohmann::json overrides_json(const RunRequest& r) {
        r.closure ? nlohmann::json(std::string(site::to_string(*r.closure))) : nlohmann::json()},
       {"artificial_viscosity_alpha", optional(r.artificial_viscosity_alpha)},
       {"threads", r.threads},
+      {"force", r.force},
       {"confirmed", r.confirmed},
   };
 }
@@ -159,41 +166,69 @@ RunRequest overrides_from_json(const nlohmann::json& j) {
   if (j.at("closure").is_string()) r.closure = parse_closure(j.at("closure"), "closure");
   optional("artificial_viscosity_alpha", r.artificial_viscosity_alpha);
   r.threads = j.at("threads").get<int>();
+  r.force = j.at("force").get<bool>();
   r.confirmed = j.at("confirmed").get<bool>();
   return r;
 }
 
-// out_dir/batch.json: the sites this batch (or shard) runs, as given and the directory they are
-// read against, and the overrides; what `--resume` continues.
-void write_batch_file(const BatchRequest& request, const std::vector<fs::path>& sites,
-                      const std::string& shard_label) {
+constexpr int kBatchFileFormat = 1;
+
+// The batch file: every site of the batch as given (a shard finds its own again by sharding
+// them), the directory they are read against, the shard and the overrides; what `--resume`
+// continues.
+void write_batch_file(const BatchRequest& request, const std::string& shard_label) {
   nlohmann::json list = nlohmann::json::array();
-  for (const fs::path& s : sites) list.push_back(s.string());
+  for (const fs::path& s : request.sites) list.push_back(s.string());
   const nlohmann::json batch = {
-      {"format", 1},
+      {"format", kBatchFileFormat},
       {"base_dir", fs::current_path().string()},
       {"sites", list},
       {"shard", shard_label.empty() ? nlohmann::json() : nlohmann::json(shard_label)},
       {"overrides", overrides_json(request.overrides)}};
-  report::write_json_file(request.out_dir / kBatchFile, batch);
+  report::write_json_file(request.out_dir / batch_file_name(request.shard), batch);
+}
+
+// A completed run in `run_dir` that the resumed batch keeps: with --force only one this batch
+// completed (newer than its batch file), not one from before it, which is replaced.
+bool kept_on_resume(const BatchRequest& request, const fs::path& run_dir) {
+  if (!rundir::holds_completed_run(run_dir)) return false;
+  if (!request.overrides.force) return true;
+  return fs::last_write_time(run_dir / rundir::kSummaryFile) >=
+         fs::last_write_time(request.out_dir / batch_file_name(request.shard));
+}
+
+// The entry of a kept run, from its own files (not the site file, which may have changed since);
+// assessed again when its assessment had failed. Returns the site's exit code.
+int keep_completed(const fs::path& run_dir, pages::BatchEntry& e) {
+  e.site_name = rundir::read_parameters(run_dir).at("site").at("name").get<std::string>();
+  e.run_dir = run_dir.filename();
+  nlohmann::json summary = rundir::read_summary(run_dir);
+  if (summary.at("run").value("stopped", std::string()) == "error") {
+    assess_directory(run_dir, nullptr);  // what it throws lists the site as failed
+    summary = rundir::read_summary(run_dir);
+  }
+  entry_from_summary(e, summary);
+  return e.verdict == "not assessed" ? kExitNotAssessed : kExitOk;
 }
 
 }  // namespace
 
+std::string batch_file_name(const std::optional<Shard>& shard) {
+  return shard ? fmt::format("batch-{}-of-{}.json", shard->index, shard->count) : "batch.json";
+}
+
 int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal) {
   const std::vector<fs::path> sites =
-      request.resume || !request.shard ? request.sites : shard_sites(request.sites, *request.shard);
-  // A resumed batch refused its shared run directories when it began.
-  const std::map<std::string, std::vector<fs::path>> shared =
-      request.resume ? std::map<std::string, std::vector<fs::path>>{} : shared_run_dirs(request);
+      request.shard ? shard_sites(request.sites, *request.shard) : request.sites;
+  const std::map<std::string, std::vector<fs::path>> shared = shared_run_dirs(request);
   const std::string shard_label =
       request.shard ? fmt::format("{}/{}", request.shard->index, request.shard->count) : "";
   fmt::print(out, "pierflow batch: {} site(s){}{}\n", sites.size(),
              shard_label.empty() ? "" : " in shard " + shard_label,
              request.resume ? ", continued" : "");
   fs::create_directories(request.out_dir);
-  if (!request.resume) write_batch_file(request, sites, shard_label);
+  if (!request.resume) write_batch_file(request, shard_label);
   std::vector<pages::BatchEntry> entries;
   int code = kExitOk;
   for (const fs::path& site : sites) {
@@ -210,16 +245,21 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
     int site_code = kExitOk;
     try {
       RunRequest r = request.overrides;
-      r.site_file =
-          site.is_relative() && !request.base_dir.empty() ? request.base_dir / site : site;
+      r.site_file = site_file(request, site);
       r.out_dir.reset();
       const fs::path run_dir = request.out_dir / default_run_dir_name(r);
-      if (request.resume && rundir::holds_completed_run(run_dir)) {
+      const auto shared_dir = shared.find(run_dir.filename().string());
+      if (shared_dir != shared.end()) {
+        std::vector<std::string> files;
+        for (const fs::path& f : shared_dir->second) files.push_back(f.string());
+        throw InputError(fmt::format(
+            "{}: site.name '{}' gives the run directory {}, which the batch's sites {} would "
+            "all write; give each site a name of its own",
+            site.string(), requested_site(r).name, run_dir.string(), fmt::join(files, ", ")));
+      }
+      if (request.resume && kept_on_resume(request, run_dir)) {
         // done before the batch stopped: its figures as its summary has them
-        e.site_name = requested_site(r).name;
-        e.run_dir = run_dir.filename();
-        entry_from_summary(e, rundir::read_summary(run_dir));
-        site_code = e.verdict == "not assessed" ? kExitNotAssessed : kExitOk;
+        site_code = keep_completed(run_dir, e);
         fmt::print(out, "== {} ({}) -> {}: completed before, kept\n", e.site_name, site.string(),
                    run_dir.string());
       } else {
@@ -227,18 +267,10 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
         PreparedRun prepared =
             continued ? prepare_resume(run_dir, request.overrides) : prepare_run(r);
         prepared.run_dir = run_dir;
-        if (const auto s = shared.find(run_dir.filename().string()); s != shared.end()) {
-          std::vector<std::string> files;
-          for (const fs::path& f : s->second) files.push_back(f.string());
-          throw InputError(fmt::format(
-              "{}: site.name '{}' gives the run directory {}, which the batch's sites {} would "
-              "all write; give each site a name of its own",
-              site.string(), prepared.site.name, run_dir.string(), fmt::join(files, ", ")));
-        }
         e.site_name = prepared.site.name;
         e.run_dir = run_dir.filename();
-        fmt::print(out, "== {} ({}) -> {}{}\n", prepared.site.name, site.string(), run_dir.string(),
-                   continued ? ", resumed from its checkpoint" : "");
+        fmt::print(out, "== {} ({}) -> {}{}\n", prepared.site.name, site.string(),
+                   run_dir.string(), continued ? ", resumed from its checkpoint" : "");
         out.flush();
         site_code = run_one(prepared, err, stop_signal, e);
       }
@@ -272,26 +304,34 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
   pages::write_batch_index(entries, shard_label, request.out_dir, index);
   fmt::print(out, "index: {}\n", (request.out_dir / (index + ".html")).string());
   if (stop_signal && stop_signal->load() != 0) {
-    fmt::print(err, "to resume the batch: pierflow batch --resume {}\n",
-               shell_word(request.out_dir.string()));
+    fmt::print(err, "to resume the batch: pierflow batch --resume {}{}\n",
+               shell_word(request.out_dir.string()),
+               shard_label.empty() ? "" : " --shard " + shard_label);
   }
   return code;
 }
 
-BatchRequest resume_batch(const fs::path& dir, const RunRequest& overrides) {
-  const fs::path file = dir / kBatchFile;
+BatchRequest resume_batch(const fs::path& dir, const std::optional<Shard>& shard,
+                          const RunRequest& overrides) {
+  const fs::path file = dir / batch_file_name(shard);
   if (!fs::is_regular_file(file)) {
-    throw InputError(
-        fmt::format("{}: holds no {}, so there is no batch to resume", dir.string(), kBatchFile));
+    throw InputError(fmt::format("{}: holds no {}, so there is no batch{} to resume",
+                                 dir.string(), file.filename().string(), shard ? " shard" : ""));
   }
   try {
     const nlohmann::json j = report::read_json_file(file);
+    if (j.at("format").get<int>() != kBatchFileFormat) {
+      throw InputError(fmt::format(
+          "{}: a batch file of format {}, which this pierflow does not continue; start the batch "
+          "again",
+          file.string(), j.at("format").get<int>()));
+    }
     BatchRequest request;
     request.resume = true;
     request.out_dir = dir;
     request.base_dir = j.at("base_dir").get<std::string>();
     for (const nlohmann::json& s : j.at("sites")) request.sites.emplace_back(s.get<std::string>());
-    if (j.at("shard").is_string()) request.shard = parse_shard(j.at("shard").get<std::string>());
+    request.shard = shard;
     request.overrides = overrides_from_json(j.at("overrides"));
     if (overrides.threads > 0) request.overrides.threads = overrides.threads;
     return request;

@@ -29,11 +29,13 @@ UnitScale unit_scale(double magnitude, std::string_view unit) {
 }
 
 std::string format_quantity(double value, std::string_view unit, int digits) {
+  if (!std::isfinite(value)) return "-";
   const UnitScale u = scale_as_printed(value, unit, digits);
   return fmt::format("{:.{}g} {}", value / u.per_unit, digits, u.name);
 }
 
 std::string format_range(double low, double high, std::string_view unit, int digits) {
+  if (!std::isfinite(low) || !std::isfinite(high)) return "-";
   const UnitScale u = scale_as_printed(std::max(std::abs(low), std::abs(high)), unit, digits);
   return fmt::format("{:.{}g} to {:.{}g} {}", low / u.per_unit, digits, high / u.per_unit, digits,
                      u.name);

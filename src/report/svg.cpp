@@ -1,7 +1,5 @@
 #include "pierflow/report/svg.hpp"
 
-#include "pierflow/report/quantity.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -50,16 +48,36 @@ Range nice_range(Range r, double& step) {
   return r;
 }
 
-// A tick label: fixed-point with as many decimals as the step needs; outside [1e-3, 1e5) in
-// engineering notation (an exponent that is a multiple of 3, as in 250e3).
-std::string tick_text(double v, double step) {
-  if (std::abs(v) < 1e-12 * step) v = 0.0;
-  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  if (std::abs(v) >= 1e5 || (v != 0.0 && std::abs(v) < 1e-3)) {
-    const int exponent = 3 * static_cast<int>(std::floor(std::log10(std::abs(v)) / 3.0));
-    return fmt::format("{:.3g}e{}", v / std::pow(10.0, exponent), exponent);
+// The ticks of one axis, at whole multiples of `step` from lo to hi (each computed, not summed,
+// so that rounding does not accumulate), and how they are written: fixed point with as many
+// decimals as the step needs or, for an axis whose largest tick is at least 1e5 or below 1e-3,
+// engineering notation with one exponent for every tick (a multiple of 3, as in 250e3).
+struct Ticks {
+  std::vector<double> values;
+  int exponent = 0;
+  int decimals = 0;
+};
+
+Ticks axis_ticks(double lo, double hi, double step) {
+  Ticks t;
+  const long first = std::lround(std::ceil(lo / step - 1e-9));
+  for (long k = first; static_cast<double>(k) * step <= hi + 1e-9 * step; ++k) {
+    const double v = static_cast<double>(k) * step;
+    t.values.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
   }
-  return fmt::format("{:.{}f}", v, decimals);
+  double largest = 0.0;
+  for (double v : t.values) largest = std::max(largest, std::abs(v));
+  if (largest >= 1e5 || (largest > 0.0 && largest < 1e-3)) {
+    t.exponent = 3 * static_cast<int>(std::floor(std::log10(largest) / 3.0));
+  }
+  const double scaled_step = step / std::pow(10.0, t.exponent);
+  t.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(scaled_step) + 1e-9)));
+  return t;
+}
+
+std::string tick_text(double v, const Ticks& t) {
+  if (t.exponent == 0) return fmt::format("{:.{}f}", v, t.decimals);
+  return fmt::format("{:.{}f}e{}", v / std::pow(10.0, t.exponent), t.decimals, t.exponent);
 }
 
 // The width of `text` at the plots' 12 px sans-serif, estimated (no font metrics in a string).
@@ -173,17 +191,19 @@ std::string render_line_plot(const SvgLinePlot& plot) {
       "<text x=\"{3}\" y=\"20\" font-size=\"14\" font-weight=\"bold\">{2}</text>\n",
       W, H, escape_xml(plot.title), left);
   // Grid and ticks.
-  for (double v = std::ceil(xs.lo / xstep - 1e-9) * xstep; v <= xs.hi + 1e-9 * xstep; v += xstep) {
+  const Ticks x_ticks = axis_ticks(xs.lo, xs.hi, xstep);
+  for (double v : x_ticks.values) {
     out += fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"#e5e5e5\"/>"
         "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4}</text>\n",
-        X(v), top, top + ph, top + ph + 16, tick_text(v, xstep));
+        X(v), top, top + ph, top + ph + 16, tick_text(v, x_ticks));
   }
-  for (double v = ys.lo; v <= ys.hi + 1e-9 * ystep; v += ystep) {
+  const Ticks y_ticks = axis_ticks(ys.lo, ys.hi, ystep);
+  for (double v : y_ticks.values) {
     out += fmt::format(
         "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#e5e5e5\"/>"
         "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5}</text>\n",
-        left, Y(v), left + pw, left - 6, Y(v) + 4, tick_text(v, ystep));
+        left, Y(v), left + pw, left - 6, Y(v) + 4, tick_text(v, y_ticks));
   }
   out += fmt::format(
       "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333\"/>\n", left,
@@ -378,15 +398,15 @@ std::string render_colour_map(const SvgColourMap& map) {
       left, top, pw, ph);
   // Axis ticks.
   double xstep = nice_step(span_x, 6), ystep = nice_step(span_y, 6);
-  for (double v = std::ceil(map.x0 / xstep - 1e-9) * xstep; v <= map.x0 + span_x + 1e-9;
-       v += xstep) {
+  const Ticks x_ticks = axis_ticks(map.x0, map.x0 + span_x, xstep);
+  for (double v : x_ticks.values) {
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", X(v),
-                       top + ph + 16, tick_text(v, xstep));
+                       top + ph + 16, tick_text(v, x_ticks));
   }
-  for (double v = std::ceil(map.y0 / ystep - 1e-9) * ystep; v <= map.y0 + span_y + 1e-9;
-       v += ystep) {
+  const Ticks y_ticks = axis_ticks(map.y0, map.y0 + span_y, ystep);
+  for (double v : y_ticks.values) {
     out += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", left - 6,
-                       Y(v) + 4, tick_text(v, ystep));
+                       Y(v) + 4, tick_text(v, y_ticks));
   }
   out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n",
                      left + pw / 2, H - 12, escape_xml(map.x_label));

@@ -486,7 +486,7 @@ TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
                            (dir / "out").string()),
             std::string::npos)
       << err.str();
-  ASSERT_TRUE(fs::exists(dir / "out" / driver::kBatchFile));
+  ASSERT_TRUE(fs::exists(dir / "out" / "batch.json"));
   // As if the batch had run the first site and stopped in the second.
   driver::RunRequest one = request.overrides;
   one.site_file = dir / "kept.yaml";
@@ -506,7 +506,7 @@ TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
 
   driver::RunRequest threads;
   threads.threads = 1;
-  const driver::BatchRequest again = driver::resume_batch(dir / "out", threads);
+  const driver::BatchRequest again = driver::resume_batch(dir / "out", std::nullopt, threads);
   EXPECT_TRUE(again.resume);
   EXPECT_EQ(again.sites.size(), 3u);
   std::ostringstream out2, err2;
@@ -525,7 +525,57 @@ TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
         << site << "\n" << index;
   }
   // Nothing to resume where no batch ran.
-  EXPECT_THROW(driver::resume_batch(dir.path(), threads), driver::InputError);
+  EXPECT_THROW(driver::resume_batch(dir.path(), std::nullopt, threads), driver::InputError);
+}
+
+// Shards sharing one --out keep a batch file each and resume apart; a batch given --force
+// replaces, when resumed, a completed run that is older than the batch.
+TEST(AppBatch, ShardsResumeApartAndForceReplacesWhatCameBefore) {
+  ScratchDir dir;
+  const std::string tiny = report::read_file(kSite);
+  const auto named = [&](const std::string& name) {
+    std::string text = tiny;
+    text.replace(text.find("name: tiny-tank"), 15, "name: " + name);
+    report::write_file_atomic(dir / (name + ".yaml"), text);
+    return dir / (name + ".yaml");
+  };
+  driver::BatchRequest request;
+  request.sites = {named("a"), named("b")};
+  request.out_dir = dir / "out";
+  request.overrides.duration_s = 0.01;
+  request.overrides.threads = 1;
+  // A run of site a completed before the batch.
+  driver::RunRequest before = request.overrides;
+  before.site_file = dir / "a.yaml";
+  before.out_dir = dir / "out" / "a-dx0.02";
+  ASSERT_EQ(driver::run_site(before, {}).status, driver::RunStatus::complete);
+  const std::atomic<int> stop{SIGINT};
+  request.overrides.force = true;
+  for (std::size_t i : {1, 2}) {
+    request.shard = driver::Shard{i, 2};
+    std::ostringstream out, err;
+    EXPECT_EQ(driver::run_batch(request, out, err, &stop), driver::kExitInterrupted);
+    EXPECT_NE(err.str().find("--shard " + std::to_string(i) + "/2\n"), std::string::npos)
+        << err.str();
+    EXPECT_TRUE(fs::exists(dir / "out" / ("batch-" + std::to_string(i) + "-of-2.json")));
+  }
+  driver::RunRequest threads;
+  threads.threads = 1;
+  EXPECT_THROW(driver::resume_batch(dir / "out", std::nullopt, threads), driver::InputError);
+  std::ostringstream out, err;
+  const driver::BatchRequest first =
+      driver::resume_batch(dir / "out", driver::Shard{1, 2}, threads);
+  EXPECT_EQ(driver::run_batch(first, out, err, nullptr), driver::kExitNotAssessed) << err.str();
+  // shard 1 holds site a, run again (its earlier run predates the forced batch); not site b
+  EXPECT_NE(out.str().find("== a ("), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("completed before, kept"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("== b ("), std::string::npos) << out.str();
+  EXPECT_FALSE(fs::exists(dir / "out" / "b-dx0.02"));
+  // resumed once more, site a is now this batch's own run: kept
+  std::ostringstream again;
+  EXPECT_EQ(driver::run_batch(first, again, err, nullptr), driver::kExitNotAssessed);
+  EXPECT_NE(again.str().find("a-dx0.02: completed before, kept"), std::string::npos)
+      << again.str();
 }
 
 TEST(AppBatch, AnInterruptionThatLeavesSitesNotRunIsNotSuccess) {

@@ -73,6 +73,13 @@ TEST(Svg, LargeTicksInEngineeringNotation) {
   const std::string svg = render_line_plot(p);
   EXPECT_NE(svg.find(">260e3</text>"), std::string::npos) << svg;
   EXPECT_EQ(svg.find("e+"), std::string::npos);
+  // Small values: every tick of the axis with the same exponent.
+  SvgLinePlot small;
+  small.series.push_back({"strain", {0.0, 1.0}, {2.0e-5, 8.0e-5}});
+  const std::string tiny = render_line_plot(small);
+  EXPECT_NE(tiny.find(">20e-6</text>"), std::string::npos) << tiny;
+  EXPECT_NE(tiny.find(">80e-6</text>"), std::string::npos) << tiny;
+  EXPECT_EQ(tiny.find("e-5<"), std::string::npos);
 }
 
 // A label near the right edge is set to the left of its line, and the legend lies below the

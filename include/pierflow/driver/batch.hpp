@@ -25,24 +25,26 @@ std::vector<std::filesystem::path> shard_sites(std::vector<std::filesystem::path
                                                const Shard& shard);
 
 // What a batch was asked to run, kept in its --out directory so that `pierflow batch --resume
-// DIR` continues it (docs/running.md).
-inline constexpr const char* kBatchFile = "batch.json";
+// DIR` continues it (docs/running.md): batch.json, batch-<i>-of-<n>.json for a shard.
+std::string batch_file_name(const std::optional<Shard>& shard);
 
 struct BatchRequest {
   std::vector<std::filesystem::path> sites;
   std::filesystem::path out_dir;
   std::optional<Shard> shard;
   RunRequest overrides;  // preset, dx, duration, closure, artificial viscosity, threads, force
-  // Set by resume_batch(): `sites` are already the shard's, a relative one read against
-  // `base_dir`; a site whose run directory holds a completed run is taken as it is, one with a
-  // checkpoint is resumed, any other is run.
+  // Set by resume_batch(): a relative site file is read against `base_dir`; a site whose run
+  // directory holds a run this batch completed is taken as it is (assessed again if its
+  // assessment had failed), one with a checkpoint is resumed, any other is run.
   bool resume = false;
   std::filesystem::path base_dir;
 };
 
-// The batch that `dir` holds, as its batch.json recorded it, to be continued; of `overrides`
-// only threads counts. Throws InputError when `dir` holds no batch.json or an unreadable one.
-BatchRequest resume_batch(const std::filesystem::path& dir, const RunRequest& overrides);
+// The batch (the shard `shard`, for a sharded one) that `dir` holds, as its batch file recorded
+// it, to be continued; of `overrides` only threads counts. Throws InputError when `dir` holds no
+// such file or an unreadable one.
+BatchRequest resume_batch(const std::filesystem::path& dir, const std::optional<Shard>& shard,
+                          const RunRequest& overrides);
 
 // Runs and assesses every site of the shard into out_dir/<site>-<resolution>/ and writes
 // out_dir/index.html (index-<i>-of-<n>.html for a shard). Sites whose site.name another site

@@ -16,7 +16,8 @@ struct UnitScale {
 // ignored; a non-finite one reads in the base unit).
 UnitScale unit_scale(double magnitude, std::string_view unit);
 
-// "36.4 kN": `digits` significant digits in the multiple of `unit` the value prints in.
+// "36.4 kN": `digits` significant digits in the multiple of `unit` the value prints in; "-" for
+// a value that is not finite (none measured).
 std::string format_quantity(double value, std::string_view unit, int digits = 3);
 // "36.37 to 85.57 kN": both ends in the multiple of the larger magnitude.
 std::string format_range(double low, double high, std::string_view unit, int digits = 3);
