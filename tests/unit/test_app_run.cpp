@@ -63,14 +63,14 @@ TEST(AppRun, TheMaterialMappingIsRecordedAndReported) {
   site.replace(site.find(debris), debris.size(),
                "  unit_weight_kN_m3: 14.1264\n  mapping: obrien-julien\n  sediment: glenwood-1\n");
   report::write_file_atomic(dir / "mud.yaml", site);
-  app::RunRequest request = tiny_tank();
+  driver::RunRequest request = tiny_tank();
   request.site_file = dir / "mud.yaml";
   request.out_dir = dir / "run";
   request.duration_s = 0.002;
   std::ostringstream out;
-  app::RunControl control;
+  driver::RunControl control;
   control.out = &out;
-  ASSERT_EQ(app::run_site(request, control).status, app::RunStatus::complete);
+  ASSERT_EQ(driver::run_site(request, control).status, driver::RunStatus::complete);
   EXPECT_NE(
       out.str().find("\nmapping: O'Brien & Julien (1988), sediment glenwood-1 at Cv = 0.267"),
       std::string::npos)
