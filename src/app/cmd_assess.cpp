@@ -1,15 +1,10 @@
 // `pierflow assess RUN_DIR`: re-assesses a run directory without simulating (docs/running.md).
 #include <iostream>
-#include <optional>
+#include <memory>
 #include <string>
-
-#include <fmt/format.h>
-#include <fmt/ostream.h>
 
 #include "commands.hpp"
 #include "pierflow/driver/assess_dir.hpp"
-#include "pierflow/driver/run.hpp"
-#include "pierflow/rundir/run_dir_lock.hpp"
 
 namespace pierflow::app {
 
@@ -23,17 +18,8 @@ void add_assess_command(CLI::App& cli, int& exit_code) {
       ->check(positive());
   cmd->add_option("RUN_DIR", *dir, "run directory written by `pierflow run`")->required();
   cmd->callback([dir, settings, &exit_code] {
-    exit_code = run_command_body<assess::RunDirError>([&] {
-      // not while a run (or another assessment) writes the directory
-      std::optional<RunDirLock> lock;
-      try {
-        lock.emplace(*dir);
-      } catch (const InputError& e) {
-        throw assess::RunDirError(e.what());
-      }
-      const assess::Assessment a = assess_directory(*dir, &std::cout, *settings);
-      return a.verdict.outcome == assess::Outcome::not_assessed ? kExitNotAssessed : kExitOk;
-    });
+    exit_code = run_command_body<assess::RunDirError>(
+        [&] { return run_assess(*dir, *settings, std::cout); });
   });
 }
 

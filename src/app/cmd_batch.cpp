@@ -2,10 +2,6 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
-#include <map>
-
-#include <fmt/format.h>
-#include <fmt/ostream.h>
 
 #include "commands.hpp"
 #include "pierflow/driver/batch.hpp"
@@ -62,11 +58,7 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       for (const std::string& s : o->sites) request.sites.emplace_back(s);
       request.out_dir = o->out;
       if (*o->shard_option) request.shard = parse_shard(o->shard);
-      const std::map<std::string, site::Preset> presets{{"quick", site::Preset::quick},
-                                                        {"standard", site::Preset::standard},
-                                                        {"fine", site::Preset::fine},
-                                                        {"paper", site::Preset::paper}};
-      if (*o->preset_option) request.overrides.preset = presets.at(o->preset);
+      if (*o->preset_option) request.overrides.preset = parse_preset(o->preset, "--preset");
       if (*o->dx_option) request.overrides.dx_m = o->dx_m;
       if (*o->duration_option) request.overrides.duration_s = o->duration_s;
       if (*o->closure_option) request.overrides.closure = parse_closure(o->closure, "--closure");

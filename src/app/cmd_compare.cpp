@@ -1,16 +1,12 @@
 // `pierflow compare RUN_DIR... --out DIR`: runs side by side (docs/running.md).
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-#include <fmt/ostream.h>
-
 #include "commands.hpp"
-#include "pierflow/assess/assessment.hpp"
-#include "pierflow/driver/run.hpp"
-#include "pierflow/pages/pages.hpp"
+#include "pierflow/driver/compare.hpp"
 
 namespace pierflow::app {
 
@@ -28,19 +24,8 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("--out", *out, "directory for compare.html, compare.md and figures/")->required();
   cmd->callback([dirs, out, settings, &exit_code] {
     exit_code = run_command_body<assess::RunDirError>([&] {
-      std::vector<assess::Assessment> runs;
-      std::vector<std::string> names;
-      for (const std::string& d : *dirs) {
-        runs.push_back(assess::assess_run(assess::load_run(d), *settings));
-        names.push_back(std::filesystem::path(d).lexically_normal().filename().string());
-        if (names.back().empty()) names.back() = runs.back().run.site_name;
-      }
-      std::vector<const assess::Assessment*> pointers;
-      for (const assess::Assessment& a : runs) pointers.push_back(&a);
-      pages::write_comparison(pointers, names, *out);
-      fmt::print("comparison of {} runs: {}\n", runs.size(),
-                 (std::filesystem::path(*out) / "compare.html").string());
-      return kExitOk;
+      return run_compare(std::vector<std::filesystem::path>(dirs->begin(), dirs->end()), *out,
+                         *settings, std::cout);
     });
   });
 }

@@ -2,14 +2,12 @@
 // one site and its convergence table.
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <iostream>
 #include <map>
 
 #include <fmt/format.h>
-#include <fmt/ostream.h>
 
 #include "pierflow/study/study.hpp"
 #include "subcommand.hpp"
@@ -69,13 +67,7 @@ int run_study_command(StudyOptions& o) {
   control.stop_signal = &g_study_stop;
   install_study_stop_handlers();
   const std::unique_ptr<FigureSource> figures = default_figure_source();
-  const StudyOutcome outcome = run_study(r, *figures, control);
-  const auto complete = std::count_if(outcome.table.runs.begin(), outcome.table.runs.end(),
-                                      [](const StudyRun& run) { return run.complete; });
-  fmt::print("\nstudy: {} of {} runs complete\n", complete, study_rungs(r).size());
-  for (const std::filesystem::path& f : outcome.files) fmt::print("written: {}\n", f.string());
-  if (outcome.interrupted) return kExitInterrupted;
-  return outcome.all_complete ? kExitOk : kExitFailure;
+  return report_study_outcome(r, run_study(r, *figures, control), std::cout);
 }
 
 }  // namespace

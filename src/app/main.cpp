@@ -1,21 +1,19 @@
 // The pierflow program (docs/running.md): parses the command line, installs the signal handlers
-// and maps the outcome of the run to the exit code. The work itself is app::run_site().
+// and hands the work to the stages. `pierflow run` is driver::run_site() in its two halves,
+// prepare_run() (or prepare_resume()) and execute_run(), and report_outcome() for the exit code;
+// the other subcommands are registered from their own files (commands.hpp, subcommand.hpp).
 #include <unistd.h>
 
 #include <atomic>
 #include <csignal>
 #include <iostream>
-#include <map>
 #include <string>
 
-#include <fmt/format.h>
-#include <fmt/ostream.h>
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "pierflow/driver/progress.hpp"
 #include "pierflow/driver/run.hpp"
-#include "pierflow/site/site_error.hpp"
 #include "pierflow/version.hpp"
 #include "subcommand.hpp"
 
@@ -41,30 +39,8 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-int report_outcome(const app::RunOutcome& outcome) {
-  switch (outcome.status) {
-    case app::RunStatus::complete:
-      fmt::print("run complete: {} steps, {:g} s simulated in {}\n", outcome.steps,
-                 outcome.sim_time_s, app::format_duration(outcome.wall_time_s));
-      break;
-    case app::RunStatus::interrupted:
-      fmt::print(std::cerr, "pierflow: interrupted by signal {} at t = {:g} s (step {})\n",
-                 g_stop_signal.load(), outcome.sim_time_s, outcome.steps);
-      break;
-    case app::RunStatus::unstable:
-    case app::RunStatus::failed:
-      fmt::print(std::cerr, "pierflow: error: {}\n", outcome.error);
-      break;
-  }
-  fmt::print("results: {}\nsummary: {}\n", outcome.run_dir.string(), outcome.summary_path.string());
-  if (outcome.verdict == assess::Outcome::not_assessed) {
-    fmt::print(std::cerr, "pierflow: not assessed: {}\n", outcome.verdict_why);
-  }
-  return app::exit_code(outcome);
-}
-
 int run_command(const app::RunRequest& request, const std::string& resume_dir) {
-  try {
+  return app::run_guarded([&] {
     // on a terminal, the build of a large scene shows its stages (docs/running.md)
     app::StageProgress stages(::isatty(STDERR_FILENO) ? &std::cerr : nullptr);
     const app::PreparedRun prepared = resume_dir.empty() ? app::prepare_run(request, &stages)
@@ -76,17 +52,9 @@ int run_command(const app::RunRequest& request, const std::string& resume_dir) {
         ::isatty(STDERR_FILENO) ? app::ProgressStyle::terminal : app::ProgressStyle::lines;
     control.stop_signal = &g_stop_signal;
     install_stop_handlers();
-    return report_outcome(app::execute_run(prepared, control));
-  } catch (const site::SiteError& e) {
-    for (const site::Diagnostic& d : e.diagnostics()) std::cerr << site::to_string(d) << '\n';
-    return app::kExitBadInput;
-  } catch (const app::InputError& e) {
-    fmt::print(std::cerr, "pierflow: error: {}\n", e.what());
-    return app::kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(std::cerr, "pierflow: error: {}\n", e.what());
-    return app::kExitFailure;
-  }
+    const app::RunOutcome outcome = app::execute_run(prepared, control);
+    return app::report_outcome(outcome, g_stop_signal.load(), std::cout, std::cerr);
+  });
 }
 
 }  // namespace
@@ -115,10 +83,6 @@ int main(int argc, char** argv) {
          tolerance = 0.0;
   CLI::Option* site_option =
       run->add_option("SITE", site_file, "site file (YAML, docs/site-format.md)");
-  const std::map<std::string, site::Preset> presets{{"quick", site::Preset::quick},
-                                                    {"standard", site::Preset::standard},
-                                                    {"fine", site::Preset::fine},
-                                                    {"paper", site::Preset::paper}};
   CLI::Option* preset_option =
       run->add_option("--preset", preset, "resolution preset; overrides the site's spacing")
           ->check(CLI::IsMember({"quick", "standard", "fine", "paper"}));
@@ -182,7 +146,7 @@ int main(int argc, char** argv) {
   if (const std::optional<int> code = accuracy_commands.run_parsed()) return *code;
   if (!run->parsed()) return command_exit;
   request.site_file = site_file;
-  if (*preset_option) request.preset = presets.at(preset);
+  if (*preset_option) request.preset = app::parse_preset(preset, "--preset");
   if (*dx_option) request.dx_m = dx_m;
   if (*duration_option) request.duration_s = duration_s;
   if (*closure_option) request.closure = app::parse_closure(closure, "--closure");

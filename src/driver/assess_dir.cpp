@@ -1,11 +1,16 @@
 #include "pierflow/driver/assess_dir.hpp"
 
+#include <optional>
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+
+#include "pierflow/driver/run.hpp"
 
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/quantity.hpp"
 #include "pierflow/rundir/layout.hpp"
+#include "pierflow/rundir/run_dir_lock.hpp"
 
 namespace pierflow::driver {
 
@@ -124,6 +129,18 @@ assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostre
   assess::update_summary(a);
   if (out) print_first_screen(*out, a);
   return a;
+}
+
+int run_assess(const std::filesystem::path& dir, const assess::Settings& settings,
+               std::ostream& out) {
+  std::optional<rundir::RunDirLock> lock;
+  try {
+    lock.emplace(dir);
+  } catch (const InputError& e) {
+    throw assess::RunDirError(e.what());
+  }
+  const assess::Assessment a = assess_directory(dir, &out, settings);
+  return a.verdict.outcome == assess::Outcome::not_assessed ? kExitNotAssessed : kExitOk;
 }
 
 }  // namespace pierflow::driver

@@ -1,6 +1,7 @@
 #include "pierflow/driver/run.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
 #include <cmath>
@@ -129,6 +130,30 @@ int exit_code(const RunOutcome& outcome) {
   return exit_code(outcome.status);
 }
 
+int report_outcome(const RunOutcome& outcome, int stop_signal, std::ostream& out,
+                   std::ostream& err) {
+  switch (outcome.status) {
+    case RunStatus::complete:
+      fmt::print(out, "run complete: {} steps, {:g} s simulated in {}\n", outcome.steps,
+                 outcome.sim_time_s, format_duration(outcome.wall_time_s));
+      break;
+    case RunStatus::interrupted:
+      fmt::print(err, "pierflow: interrupted by signal {} at t = {:g} s (step {})\n", stop_signal,
+                 outcome.sim_time_s, outcome.steps);
+      break;
+    case RunStatus::unstable:
+    case RunStatus::failed:
+      fmt::print(err, "pierflow: error: {}\n", outcome.error);
+      break;
+  }
+  fmt::print(out, "results: {}\nsummary: {}\n", outcome.run_dir.string(),
+             outcome.summary_path.string());
+  if (outcome.verdict == assess::Outcome::not_assessed) {
+    fmt::print(err, "pierflow: not assessed: {}\n", outcome.verdict_why);
+  }
+  return exit_code(outcome);
+}
+
 int exit_code(RunStatus status) {
   switch (status) {
     case RunStatus::complete:
@@ -161,6 +186,14 @@ sph::ViscousScheme parse_viscous_scheme(const std::string& text, const char* opt
     if (text == to_string(s)) return s;
   throw InputError(
       fmt::format("{}: unknown viscous step '{}' (accepted: explicit, implicit)", option, text));
+}
+
+site::Preset parse_preset(const std::string& text, const char* option) {
+  for (std::size_t k = 0; k < site::kPresetNames.size(); ++k) {
+    if (site::kPresetNames[k] == text) return static_cast<site::Preset>(k);
+  }
+  throw InputError(fmt::format("{}: unknown value '{}'; use {}", option, text,
+                               fmt::join(site::kPresetNames, ", ")));
 }
 
 site::TurbulenceClosure parse_closure(const std::string& text, const char* option) {

@@ -287,4 +287,14 @@ StudyOutcome run_study(const StudyRequest& request, const FigureSource& source,
   return outcome;
 }
 
+int report_study_outcome(const StudyRequest& request, const StudyOutcome& outcome,
+                         std::ostream& out) {
+  const auto complete = std::count_if(outcome.table.runs.begin(), outcome.table.runs.end(),
+                                      [](const StudyRun& run) { return run.complete; });
+  fmt::print(out, "\nstudy: {} of {} runs complete\n", complete, study_rungs(request).size());
+  for (const fs::path& f : outcome.files) fmt::print(out, "written: {}\n", f.string());
+  if (outcome.interrupted) return driver::kExitInterrupted;
+  return outcome.all_complete ? driver::kExitOk : driver::kExitFailure;
+}
+
 }  // namespace pierflow::study

@@ -19,4 +19,11 @@ assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostre
 // load, blockage risk and what to do; for a pier the flow did not reach, why, and no load.
 void print_first_screen(std::ostream& out, const assess::Assessment& a);
 
+// `pierflow assess RUN_DIR`: assess_directory() under the run directory's lock, so not while a
+// run (or another assessment) writes it, with the first screen printed to `out`. Returns the
+// exit code: kExitNotAssessed when the verdict is not assessed, else kExitOk. Throws
+// assess::RunDirError for a directory that cannot be assessed or is locked.
+int run_assess(const std::filesystem::path& dir, const assess::Settings& settings,
+               std::ostream& out);
+
 }  // namespace pierflow::driver

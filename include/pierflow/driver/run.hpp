@@ -90,6 +90,9 @@ scene::SceneOptions run_scene_options(const RunRequest& request);
 // `auto`, `on` or `off` as given to `option` (--closure); throws InputError naming the option
 // and the accepted values otherwise.
 site::TurbulenceClosure parse_closure(const std::string& text, const char* option);
+// A preset's name (quick, standard, fine, paper) as given to `option` (--preset); throws
+// InputError naming the option and the accepted values otherwise.
+site::Preset parse_preset(const std::string& text, const char* option);
 // `explicit` or `implicit` as given to `option` (--viscous-step); throws InputError otherwise.
 sph::ViscousScheme parse_viscous_scheme(const std::string& text, const char* option);
 std::string_view to_string(sph::ViscousScheme scheme);
@@ -152,6 +155,11 @@ struct RunOutcome {
 int exit_code(RunStatus status);
 // exit_code(status), and kExitNotAssessed for a completed run whose verdict is not assessed.
 int exit_code(const RunOutcome& outcome);
+// Prints how the run ended (complete, interrupted by `stop_signal`, or its error), its run
+// directory and summary, and why it is not assessed where it is not: the lines for the outcome
+// to `out`, the problems to `err`. Returns exit_code(outcome).
+int report_outcome(const RunOutcome& outcome, int stop_signal, std::ostream& out,
+                   std::ostream& err);
 
 // Builds the solver, prints the plan, creates the run directory and runs to the duration (or
 // until stopped). Throws InputError (before anything is written) when the run directory cannot

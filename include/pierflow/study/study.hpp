@@ -120,6 +120,11 @@ struct StudyOutcome {
 // run) for a bad request or a site file that cannot be read (site::SiteError).
 StudyOutcome run_study(const StudyRequest& request, const FigureSource& figures,
                        const StudyControl& control);
+// Prints how many of the study's runs completed and the files written to `out`; returns the exit
+// code: kExitInterrupted when a signal stopped the study, kExitOk when every run completed, else
+// kExitFailure.
+int report_study_outcome(const StudyRequest& request, const StudyOutcome& outcome,
+                         std::ostream& out);
 
 // The table files, from a table (used by run_study; tested on its own).
 std::vector<std::filesystem::path> write_study_tables(const StudyTable& table,
