@@ -1,18 +1,12 @@
 // `pierflow batch SITE... --out DIR [--shard i/n]`: a portfolio of sites (docs/running.md).
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "commands.hpp"
 #include "pierflow/driver/batch.hpp"
+#include "stop_signal.hpp"
 
 namespace pierflow::app {
 namespace {
-
-std::atomic<int> g_batch_stop{0};
-extern "C" void on_batch_stop(int signal_number) {
-  g_batch_stop.store(signal_number);
-}
 
 struct BatchOptions {
   std::vector<std::string> sites;
@@ -66,13 +60,8 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       request.overrides.threads = o->threads;
       request.overrides.force = o->force;
       request.overrides.confirmed = o->confirmed;
-      struct sigaction action {};
-      action.sa_handler = on_batch_stop;
-      sigemptyset(&action.sa_mask);
-      action.sa_flags = SA_RESETHAND;
-      sigaction(SIGINT, &action, nullptr);
-      sigaction(SIGTERM, &action, nullptr);
-      return run_batch(request, std::cout, std::cerr, &g_batch_stop);
+      install_stop_handlers();
+      return run_batch(request, std::cout, std::cerr, &stop_signal());
     });
   });
 }

@@ -2,36 +2,18 @@
 // one site and its convergence table.
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <map>
 
 #include <fmt/format.h>
 
 #include "pierflow/study/study.hpp"
+#include "stop_signal.hpp"
 #include "subcommand.hpp"
 
 namespace pierflow::app {
 
 namespace {
-
-std::atomic<int> g_study_stop{0};
-
-extern "C" void on_study_stop(int signal_number) {
-  g_study_stop.store(signal_number);
-}
-
-// As for `pierflow run`: the first SIGINT or SIGTERM stops the current run after its step and
-// ends the study; a second one ends the process at once.
-void install_study_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_study_stop;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 struct StudyOptions {
   StudyRequest request;
@@ -64,8 +46,8 @@ int run_study_command(StudyOptions& o) {
   control.out = &std::cout;
   control.progress = &std::cerr;
   control.progress_style = ::isatty(STDERR_FILENO) ? ProgressStyle::terminal : ProgressStyle::lines;
-  control.stop_signal = &g_study_stop;
-  install_study_stop_handlers();
+  control.stop_signal = &stop_signal();
+  install_stop_handlers();
   const std::unique_ptr<FigureSource> figures = default_figure_source();
   return report_study_outcome(r, run_study(r, *figures, control), std::cout);
 }

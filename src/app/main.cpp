@@ -4,8 +4,6 @@
 // the other subcommands are registered from their own files (commands.hpp, subcommand.hpp).
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <string>
 
@@ -15,29 +13,12 @@
 #include "pierflow/driver/progress.hpp"
 #include "pierflow/driver/run.hpp"
 #include "pierflow/version.hpp"
+#include "stop_signal.hpp"
 #include "subcommand.hpp"
 
 namespace {
 
 using namespace pierflow;
-
-std::atomic<int> g_stop_signal{0};
-static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
-
-extern "C" void on_stop_signal(int signal_number) {
-  g_stop_signal.store(signal_number);
-}
-
-// The first SIGINT or SIGTERM asks the run to stop after the current step; the handler is then
-// reset, so a second one ends the process at once.
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 int run_command(const app::RunRequest& request, const std::string& resume_dir) {
   return app::run_guarded([&] {
@@ -50,10 +31,10 @@ int run_command(const app::RunRequest& request, const std::string& resume_dir) {
     control.progress = &std::cerr;
     control.progress_style =
         ::isatty(STDERR_FILENO) ? app::ProgressStyle::terminal : app::ProgressStyle::lines;
-    control.stop_signal = &g_stop_signal;
-    install_stop_handlers();
+    control.stop_signal = &app::stop_signal();
+    app::install_stop_handlers();
     const app::RunOutcome outcome = app::execute_run(prepared, control);
-    return app::report_outcome(outcome, g_stop_signal.load(), std::cout, std::cerr);
+    return app::report_outcome(outcome, app::stop_signal().load(), std::cout, std::cerr);
   });
 }
 
