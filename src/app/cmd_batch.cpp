@@ -1,22 +1,12 @@
 // `pierflow batch SITE... --out DIR [--shard i/n]`: a portfolio of sites (docs/running.md).
-#include <atomic>
-#include <csignal>
 #include <iostream>
-#include <map>
-
-#include <fmt/format.h>
-#include <fmt/ostream.h>
 
 #include "commands.hpp"
 #include "pierflow/driver/batch.hpp"
+#include "stop_signal.hpp"
 
 namespace pierflow::app {
 namespace {
-
-std::atomic<int> g_batch_stop{0};
-extern "C" void on_batch_stop(int signal_number) {
-  g_batch_stop.store(signal_number);
-}
 
 struct BatchOptions {
   std::vector<std::string> sites;
@@ -73,11 +63,7 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       for (const std::string& s : o->sites) request.sites.emplace_back(s);
       request.out_dir = o->out;
       if (*o->shard_option) request.shard = parse_shard(o->shard);
-      const std::map<std::string, site::Preset> presets{{"quick", site::Preset::quick},
-                                                        {"standard", site::Preset::standard},
-                                                        {"fine", site::Preset::fine},
-                                                        {"paper", site::Preset::paper}};
-      if (*o->preset_option) request.overrides.preset = presets.at(o->preset);
+      if (*o->preset_option) request.overrides.preset = parse_preset(o->preset, "--preset");
       if (*o->dx_option) request.overrides.dx_m = o->dx_m;
       if (*o->duration_option) request.overrides.duration_s = o->duration_s;
       if (*o->closure_option) request.overrides.closure = parse_closure(o->closure, "--closure");
@@ -90,13 +76,8 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
         threads.threads = o->threads;
         request = resume_batch(o->resume, request.shard, threads);
       }
-      struct sigaction action {};
-      action.sa_handler = on_batch_stop;
-      sigemptyset(&action.sa_mask);
-      action.sa_flags = SA_RESETHAND;
-      sigaction(SIGINT, &action, nullptr);
-      sigaction(SIGTERM, &action, nullptr);
-      return run_batch(request, std::cout, std::cerr, &g_batch_stop);
+      install_stop_handlers();
+      return run_batch(request, std::cout, std::cerr, &stop_signal());
     });
   });
 }

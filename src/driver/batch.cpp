@@ -174,27 +174,28 @@ RunRequest overrides_from_json(const nlohmann::json& j) {
 constexpr int kBatchFileFormat = 1;
 
 // The batch file: every site of the batch as given (a shard finds its own again by sharding
-// them), the directory they are read against, the shard and the overrides; what `--resume`
-// continues.
+// them), the directory they are read against, the shard, the overrides and the run directories
+// completed so far; what `--resume` continues. Rewritten after every site that completes.
 void write_batch_file(const BatchRequest& request, const std::string& shard_label) {
   nlohmann::json list = nlohmann::json::array();
   for (const fs::path& s : request.sites) list.push_back(s.string());
   const nlohmann::json batch = {
       {"format", kBatchFileFormat},
-      {"base_dir", fs::current_path().string()},
+      {"base_dir", (request.base_dir.empty() ? fs::current_path() : request.base_dir).string()},
       {"sites", list},
       {"shard", shard_label.empty() ? nlohmann::json() : nlohmann::json(shard_label)},
-      {"overrides", overrides_json(request.overrides)}};
+      {"overrides", overrides_json(request.overrides)},
+      {"completed", request.completed}};
   report::write_json_file(request.out_dir / batch_file_name(request.shard), batch);
 }
 
 // A completed run in `run_dir` that the resumed batch keeps: with --force only one this batch
-// completed (newer than its batch file), not one from before it, which is replaced.
+// completed, not one from before it, which is replaced.
 bool kept_on_resume(const BatchRequest& request, const fs::path& run_dir) {
   if (!rundir::holds_completed_run(run_dir)) return false;
-  if (!request.overrides.force) return true;
-  return fs::last_write_time(run_dir / rundir::kSummaryFile) >=
-         fs::last_write_time(request.out_dir / batch_file_name(request.shard));
+  return !request.overrides.force ||
+         std::find(request.completed.begin(), request.completed.end(),
+                   run_dir.filename().string()) != request.completed.end();
 }
 
 // The entry of a kept run, from its own files (not the site file, which may have changed since);
@@ -217,8 +218,9 @@ std::string batch_file_name(const std::optional<Shard>& shard) {
   return shard ? fmt::format("batch-{}-of-{}.json", shard->index, shard->count) : "batch.json";
 }
 
-int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
+int run_batch(const BatchRequest& given, std::ostream& out, std::ostream& err,
               const std::atomic<int>* stop_signal) {
+  BatchRequest request = given;
   const std::vector<fs::path> sites =
       request.shard ? shard_sites(request.sites, *request.shard) : request.sites;
   const std::map<std::string, std::vector<fs::path>> shared = shared_run_dirs(request);
@@ -228,7 +230,10 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
              shard_label.empty() ? "" : " in shard " + shard_label,
              request.resume ? ", continued" : "");
   fs::create_directories(request.out_dir);
-  if (!request.resume) write_batch_file(request, shard_label);
+  if (!request.resume) {
+    request.base_dir = fs::current_path();
+    write_batch_file(request, shard_label);
+  }
   std::vector<pages::BatchEntry> entries;
   int code = kExitOk;
   for (const fs::path& site : sites) {
@@ -294,6 +299,14 @@ int run_batch(const BatchRequest& request, std::ostream& out, std::ostream& err,
       site_code = kExitFailure;
     }
     if (code == kExitOk) code = site_code;
+    if (e.status == "complete" || e.status == "not assessed") {
+      const std::string name = e.run_dir.string();
+      if (std::find(request.completed.begin(), request.completed.end(), name) ==
+          request.completed.end()) {
+        request.completed.push_back(name);
+        write_batch_file(request, shard_label);
+      }
+    }
     fmt::print(out, "{}\n", outcome_line(e, site_code));
     out.flush();
     entries.push_back(std::move(e));
@@ -333,6 +346,7 @@ BatchRequest resume_batch(const fs::path& dir, const std::optional<Shard>& shard
     for (const nlohmann::json& s : j.at("sites")) request.sites.emplace_back(s.get<std::string>());
     request.shard = shard;
     request.overrides = overrides_from_json(j.at("overrides"));
+    request.completed = j.at("completed").get<std::vector<std::string>>();
     if (overrides.threads > 0) request.overrides.threads = overrides.threads;
     return request;
   } catch (const InputError&) {

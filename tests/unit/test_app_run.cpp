@@ -573,7 +573,9 @@ TEST(AppBatch, ShardsResumeApartAndForceReplacesWhatCameBefore) {
   EXPECT_FALSE(fs::exists(dir / "out" / "b-dx0.02"));
   // resumed once more, site a is now this batch's own run: kept
   std::ostringstream again;
-  EXPECT_EQ(driver::run_batch(first, again, err, nullptr), driver::kExitNotAssessed);
+  EXPECT_EQ(driver::run_batch(driver::resume_batch(dir / "out", driver::Shard{1, 2}, threads),
+                              again, err, nullptr),
+            driver::kExitNotAssessed);
   EXPECT_NE(again.str().find("a-dx0.02: completed before, kept"), std::string::npos)
       << again.str();
 }

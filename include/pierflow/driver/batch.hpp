@@ -38,6 +38,9 @@ struct BatchRequest {
   // assessment had failed), one with a checkpoint is resumed, any other is run.
   bool resume = false;
   std::filesystem::path base_dir;
+  // The run directories (names in out_dir) the batch has completed so far; with --force only
+  // these are kept when it resumes.
+  std::vector<std::string> completed;
 };
 
 // The batch (the shard `shard`, for a sharded one) that `dir` holds, as its batch file recorded
