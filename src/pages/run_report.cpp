@@ -281,7 +281,9 @@ std::string not_reached_glance_html(const assess::PierAssessment& p) {
   h += fmt::format(
       "<div class=\"card\"><h3>Flow front at the end</h3><div class=\"big\">{}</div>"
       "<small>{}</small></div>\n",
-      r.gap_m ? fmt::format("{:.3g} m short", *r.gap_m) : std::string("-"),
+      !r.gap_m      ? std::string("-")
+      : *r.gap_m < 0 ? fmt::format("{:.3g} m beyond", -*r.gap_m)
+                     : fmt::format("{:.3g} m short", *r.gap_m),
       r.estimated_arrival_s ? fmt::format("advancing at {:.3g} m/s: arrival at about t = {:.3g} s",
                                           r.front_speed_m_s.value_or(0.0), *r.estimated_arrival_s)
       : r.front_stopped     ? std::string("stopped upstream")
