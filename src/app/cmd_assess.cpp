@@ -1,10 +1,13 @@
 // `pierflow assess RUN_DIR`: re-assesses a run directory without simulating (docs/running.md).
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
 #include "pierflow/driver/assess_dir.hpp"
+#include "pierflow/driver/progress.hpp"
 
 namespace pierflow::app {
 
@@ -19,7 +22,11 @@ void add_assess_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("RUN_DIR", *dir, "run directory written by `pierflow run`")->required();
   cmd->callback([dir, settings, &exit_code] {
     exit_code = run_command_body<assess::RunDirError>(
-        [&] { return run_assess(*dir, *settings, std::cout); });
+        [&] {
+          // on a terminal, the stages of a long assessment show (docs/running.md)
+          StageProgress progress(::isatty(STDERR_FILENO) ? &std::cerr : nullptr);
+          return run_assess(*dir, *settings, std::cout, &progress);
+        });
   });
 }
 

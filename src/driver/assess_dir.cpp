@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "pierflow/driver/progress.hpp"
 #include "pierflow/driver/run.hpp"
 
 #include "pierflow/pages/pages.hpp"
@@ -121,25 +122,39 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
 }
 
 assess::Assessment assess_directory(const std::filesystem::path& dir, std::ostream* out,
-                                    const assess::Settings& settings) {
-  assess::Assessment a = assess::assess_run(assess::load_run(dir), settings);
-  // The reports first, the summary's verdict last: a summary with a verdict has its reports
-  // beside it, and an assessment stopped part way leaves the summary without one.
-  pages::write_run_report(a);
-  assess::update_summary(a);
-  if (out) print_first_screen(*out, a);
-  return a;
+                                    const assess::Settings& settings, StageProgress* progress) {
+  const auto stage = [progress](std::string_view what) {
+    if (progress) progress->stage(what);
+  };
+  if (progress) progress->begin(fmt::format("assessing {}", dir.string()));
+  try {
+    stage("reading the series, snapshots and deposit maps");
+    const assess::RunRecord run = assess::load_run(dir);
+    stage("loads, vacuum zone, deposit and rules");
+    assess::Assessment a = assess::assess_run(run, settings);
+    // The reports first, the summary's verdict last: a summary with a verdict has its reports
+    // beside it, and an assessment stopped part way leaves the summary without one.
+    stage("writing the reports");
+    pages::write_run_report(a);
+    assess::update_summary(a);
+    if (progress) progress->end();
+    if (out) print_first_screen(*out, a);
+    return a;
+  } catch (...) {
+    if (progress) progress->abandon();
+    throw;
+  }
 }
 
 int run_assess(const std::filesystem::path& dir, const assess::Settings& settings,
-               std::ostream& out) {
+               std::ostream& out, StageProgress* progress) {
   std::optional<rundir::RunDirLock> lock;
   try {
     lock.emplace(dir);
   } catch (const InputError& e) {
     throw assess::RunDirError(e.what());
   }
-  const assess::Assessment a = assess_directory(dir, &out, settings);
+  const assess::Assessment a = assess_directory(dir, &out, settings, progress);
   return a.verdict.outcome == assess::Outcome::not_assessed ? kExitNotAssessed : kExitOk;
 }
 

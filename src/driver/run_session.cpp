@@ -509,7 +509,7 @@ void RunSession::finish() {
 
 void RunSession::assess_run() {
   try {
-    const assess::Assessment a = assess_directory(run_.run_dir, control_.out);
+    const assess::Assessment a = assess_directory(run_.run_dir, control_.out, {}, &stages_);
     outcome_.verdict = a.verdict.outcome;
     outcome_.verdict_why = a.verdict.why;
   } catch (const std::exception& e) {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pierflow/driver/assess_dir.hpp"
 #include "pierflow/driver/batch.hpp"
 #include "pierflow/driver/progress.hpp"
 #include "pierflow/driver/run.hpp"
@@ -87,6 +88,22 @@ TEST(AppRun, TheMaterialMappingIsRecordedAndReported) {
   completed_short_run(dir / "plain");
   EXPECT_EQ(report::read_json_file(dir / "plain" / "parameters.json")["material"]["mapping"],
             "study-table");
+}
+
+// `pierflow assess` shows its stages on a terminal (here a stream standing for one).
+TEST(AppRun, AssessShowsItsStages) {
+  ScratchDir dir;
+  completed_short_run(dir.path());
+  std::ostringstream terminal, out;
+  driver::StageProgress progress(&terminal);
+  EXPECT_EQ(driver::run_assess(dir.path(), {}, out, &progress), driver::kExitNotAssessed);
+  const std::string shown = terminal.str();
+  for (const char* stage : {"reading the series, snapshots and deposit maps",
+                            "loads, vacuum zone, deposit and rules", "writing the reports"}) {
+    EXPECT_NE(shown.find("assessing " + dir.path().string() + ": " + stage), std::string::npos)
+        << stage << "\n" << shown;
+  }
+  EXPECT_NE(out.str().find("verdict:"), std::string::npos);
 }
 
 TEST(AppRun, ExitCodes) {
