@@ -52,6 +52,14 @@ driver::PreparedRun completed_short_run(const fs::path& dir, bool force = true) 
   return run;
 }
 
+// The tiny tank as a site of another name, written to dir/<name>.yaml.
+fs::path tiny_tank_named(const fs::path& dir, const std::string& name) {
+  std::string text = report::read_file(kSite);
+  text.replace(text.find("name: tiny-tank"), 15, "name: " + name);
+  report::write_file_atomic(dir / (name + ".yaml"), text);
+  return dir / (name + ".yaml");
+}
+
 }  // namespace
 
 // The mapping that produced the material is named in the run's files and its report.
@@ -484,13 +492,7 @@ TEST(AppBatch, NamesEachSiteAndItsOutcome) {
 // lists all of them.
 TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
   ScratchDir dir;
-  const std::string tiny = report::read_file(kSite);
-  const auto named = [&](const std::string& name) {
-    std::string text = tiny;
-    text.replace(text.find("name: tiny-tank"), 15, "name: " + name);
-    report::write_file_atomic(dir / (name + ".yaml"), text);
-    return dir / (name + ".yaml");
-  };
+  const auto named = [&](const std::string& name) { return tiny_tank_named(dir.path(), name); };
   driver::BatchRequest request;
   request.sites = {named("kept"), named("stopped"), named("fresh")};
   request.out_dir = dir / "out";
@@ -549,13 +551,7 @@ TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
 // replaces, when resumed, a completed run that is older than the batch.
 TEST(AppBatch, ShardsResumeApartAndForceReplacesWhatCameBefore) {
   ScratchDir dir;
-  const std::string tiny = report::read_file(kSite);
-  const auto named = [&](const std::string& name) {
-    std::string text = tiny;
-    text.replace(text.find("name: tiny-tank"), 15, "name: " + name);
-    report::write_file_atomic(dir / (name + ".yaml"), text);
-    return dir / (name + ".yaml");
-  };
+  const auto named = [&](const std::string& name) { return tiny_tank_named(dir.path(), name); };
   driver::BatchRequest request;
   request.sites = {named("a"), named("b")};
   request.out_dir = dir / "out";

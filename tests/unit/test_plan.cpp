@@ -238,7 +238,10 @@ TEST(Calibrate, TimesThreeScenesOfTheRunsScheme) {
             "viscous+yield+repulsion+implicit-viscosity, wendland-c2, h/dx 1.5");
 }
 
-TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
+namespace {
+
+// A 0.6 x 0.2 x 0.3 m tank with a 0.2 m cube of fluid at dx = 0.02 m: 1000 fluid particles.
+scene::Scene small_tank() {
   site::Site site;
   site.name = "plan";
   site::TankScene tank;
@@ -250,7 +253,13 @@ TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
   tank.column_height_m = 0.2;
   site.scene = tank;
   site.simulation.dx_m = 0.02;
-  const scene::Scene scene = scene::build_scene(site, tank_material());
+  return scene::build_scene(site, tank_material());
+}
+
+}  // namespace
+
+TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
+  const scene::Scene scene = small_tank();
   const sph::Solver solver(scene.settings, scene.particles);
   const ThroughputModel model{4e-6, 1e-7};
   const RunPlan plan = plan_run(scene, solver, 2.0, 0.5, model);
@@ -278,18 +287,7 @@ TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
 // when the duration is not a whole number of intervals; the fluid in every snapshot, the walls
 // once; no pier, so no series; the VTU sizes those of the snapshot writer's layouts.
 TEST(Plan, CountsTheDiskOfTheRun) {
-  site::Site site;
-  site.name = "plan";
-  site::TankScene tank;
-  tank.tank_length_m = 0.6;
-  tank.tank_width_m = 0.2;
-  tank.tank_height_m = 0.3;
-  tank.column_length_m = 0.2;
-  tank.column_width_m = 0.2;
-  tank.column_height_m = 0.2;
-  site.scene = tank;
-  site.simulation.dx_m = 0.02;
-  const scene::Scene scene = scene::build_scene(site, tank_material());
+  const scene::Scene scene = small_tank();
   const sph::Solver solver(scene.settings, scene.particles);
   const DiskEstimate d = plan_run(scene, solver, 2.0, 0.5, std::nullopt).disk;
   EXPECT_EQ(d.snapshots, 5u);
