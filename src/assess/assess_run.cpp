@@ -774,7 +774,9 @@ RuleInputs rule_inputs(const PierAssessment& p, const RunRecord& run, const Loca
 Reach reach_of(const PierAssessment& p, const RunRecord& run,
                const std::vector<FrontSample>& front) {
   ReachInputs in;
-  in.contact = p.loads.contact;
+  // Contact with any of its particles: the whole pier's load counts it (debris that brushes
+  // the sides or fills the wake touches the pier without loading its face).
+  in.contact = p.loads.contact || p.net_loads.contact;
   in.largest_load_N = p.loads.contact ? p.loads.peak_N : 0.0;
   in.threshold_N = p.loads.reach_threshold_N;
   in.face_x_m = bounding_box(p.pier).x_lo_m;

@@ -155,6 +155,29 @@ bool contains(const std::string& text, const std::string& part) {
 
 }  // namespace
 
+// Debris that touches the pier's sides but never loads its face: not reached, and said as such
+// (not as a flow that never came within the kernel support of the pier).
+TEST(Reach, ContactOffTheImpactFaceIsContact) {
+  RunRecord run = record(0.025);
+  for (std::size_t c = 0; c < run.columns.size(); ++c) {
+    const std::string& name = run.columns[c];
+    if (name.rfind("face_", 0) == 0) {
+      for (double& v : run.series[c]) v = 0.0;
+    } else if (name == "Fx_N" || name == "F_N" || name == "shear_N") {
+      // the whole pier's load: 5 N from debris along its sides
+      for (std::size_t i = 0; i < run.series[c].size(); ++i) {
+        run.series[c][i] = run.series[0][i] >= 0.5 ? 5.0 : 0.0;
+      }
+    }
+  }
+  const Assessment a = assess_run(run);
+  const Reach& r = a.main().reach;
+  EXPECT_TRUE(r.contact);
+  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(contains(r.why, "no fluid came within the kernel support")) << r.why;
+  EXPECT_TRUE(contains(r.why, "filtered load on the impact face rose to 0 N only")) << r.why;
+}
+
 TEST(Resolution, ThresholdsInSpacingsAndParticles) {
   ResolutionInputs in;
   in.dx_m = 0.4;
