@@ -347,15 +347,25 @@ std::string glance_html(const assess::Assessment& a) {
   return h;
 }
 
+// The simulated figures are those of one spacing, and the spacing moves them.
+std::string spacing_caveat(const assess::Assessment& a) {
+  return fmt::format(
+      "Every simulated figure is that of this run's spacing, dx = {:g} m, and moves with it: the "
+      "static load on the impact face of the study's viscous flume had not converged at "
+      "dx = 0.015 m (docs/accuracy.md). pierflow study shows how this site's figures move.",
+      a.run.dx_m);
+}
+
 // Which figures are simulated and which empirical, and where the model is out of its range.
-std::string provenance_html(const assess::PierAssessment& p) {
+std::string provenance_html(const assess::Assessment& a, const assess::PierAssessment& p) {
   std::string h =
       "<p><b>Simulated</b> (3-D SPH, continuum Bingham debris, docs/theory.md): the force and "
       "impact velocity series, the vacuum zone, the deposit and the run-up. <span "
       "class=\"emp\">Empirical</span> "
       "(formulas from the literature, not simulated): the cross-check loads, the boulder impact, "
       "the empirical run-up and the HEC-18 local scour. Block stones are not in the continuum "
-      "model.</p>\n";
+      "model. " +
+      escape_xml(spacing_caveat(a)) + "</p>\n";
   if (!p.regime.note.empty()) {
     h += fmt::format("<div class=\"warn\"><b>model range:</b> {}</div>\n",
                      escape_xml(p.regime.note));
@@ -534,7 +544,7 @@ std::string footer_html(const assess::Assessment& a) {
 std::string run_report_html(const assess::Assessment& a, const RunFigures& fig) {
   const assess::PierAssessment& p = a.main();
   return head_html(a) + verdict_html(a) + resolution_html(a) + warnings_html(a) + inputs_html(a) +
-         glance_html(a) + provenance_html(p) + key_figures_html(a) + design_html(p) +
+         glance_html(a) + provenance_html(a, p) + key_figures_html(a) + design_html(p) +
          loads_html(a, fig) + cross_checks_html(p) + flow_around_pier_html(a, fig) +
          regime_html(p) + risk_html(p) + all_piers_html(a) + footer_html(a);
 }
@@ -612,7 +622,8 @@ std::string run_report_markdown(const assess::Assessment& a) {
     }
   }
   m += "\nSimulated: force and velocity series, vacuum zone, deposit, run-up. Empirical (not "
-       "simulated): cross-check loads, boulder impact, empirical run-up, HEC-18 scour.\n\n";
+       "simulated): cross-check loads, boulder impact, empirical run-up, HEC-18 scour. " +
+       spacing_caveat(a) + "\n\n";
   if (!p.regime.note.empty()) m += "> **model range:** " + p.regime.note + "\n\n";
   m += "## Key figures\n\n| figure | value |\n|---|---|\n";
   for (const detail::Row& r : detail::key_rows(a)) m += "| " + r.label + " | " + r.value + " |\n";

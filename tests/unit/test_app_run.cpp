@@ -92,6 +92,10 @@ TEST(AppRun, TheMaterialMappingIsRecordedAndReported) {
   EXPECT_NE(report::read_file(dir / "run" / "report.md")
                 .find("O'Brien & Julien (1988), sediment glenwood-1"),
             std::string::npos);
+  // and the report says that its figures are those of one spacing
+  EXPECT_NE(report::read_file(dir / "run" / "report.md")
+                .find("Every simulated figure is that of this run's spacing, dx = 0.02 m"),
+            std::string::npos);
   // The study's table, named so, for the fixture as it is.
   completed_short_run(dir / "plain");
   EXPECT_EQ(report::read_json_file(dir / "plain" / "parameters.json")["material"]["mapping"],
