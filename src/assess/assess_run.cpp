@@ -550,7 +550,7 @@ PierAssessment loads_of_pier(const RunRecord& run, std::size_t k, const Settings
   const auto v = column(run, prefix + "v_impact_m_s");
   const auto net = column(run, prefix + (face ? "F_N" : "Fx_N"));
   const auto force = face ? column(run, prefix + "face_F_N") : net;
-  p.load_component = face ? "impact face" : "whole pier";
+  p.load_component = face ? LoadComponent::impact_face : LoadComponent::whole_pier;
   p.t_s.assign(t.begin(), t.end());
   p.force_N.assign(force.begin(), force.end());
   p.net_force_N.assign(net.begin(), net.end());

@@ -202,7 +202,7 @@ json deposit_json(const PierAssessment& p) {
 }
 
 std::string load_component_text(const PierAssessment& p) {
-  return p.load_component == "impact face"
+  return p.load_component == LoadComponent::impact_face
              ? "face_F_N (impact face, streamwise: along the approach flow)"
              : "Fx_N (whole pier, net, streamwise; the series of format 1 has no impact face)";
 }

@@ -276,7 +276,8 @@ std::vector<Rule> make_table() {
        [](const RuleInputs& in) {
          return fmt::format(
              "peak load {} on the {} (filtered), flow top {:.3g} m at the impact face ({})",
-             report::format_force(in.peak_N), in.load_on, flow_top(in).governing_m, flow_top_text(flow_top(in)));
+             report::format_force(in.peak_N), to_string(in.load_on), flow_top(in).governing_m,
+             flow_top_text(flow_top(in)));
        }});
   t.push_back({"protection-nose", Topic::protection,
                "pier nose square (rectangle) or long axis more than 5 deg off the flow",
@@ -365,6 +366,10 @@ double casing_height_m(const RuleInputs& in) {
 
 std::string_view to_string(FlowRegime regime) {
   return kFlowRegimeNames[static_cast<std::size_t>(regime)];
+}
+
+std::string_view to_string(LoadComponent component) {
+  return component == LoadComponent::impact_face ? "impact face" : "whole pier";
 }
 
 std::string_view to_string(Topic topic) {

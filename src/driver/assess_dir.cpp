@@ -47,7 +47,8 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
                "  load:          not assessed (largest filtered load {} on the {}, {} counts "
                "as reaching the pier)\n",
                pages::format_force(p.reach.largest_load_N),
-               p.load_component == "impact face" ? "impact face" : "whole pier (net)",
+               p.load_component == assess::LoadComponent::impact_face ? "impact face"
+                                                                      : "whole pier (net)",
                pages::format_force(p.reach.threshold_N));
     fmt::print(out, "  blockage risk: not assessed\n");
     for (const assess::Finding& f : p.risk.reasons) {
@@ -57,7 +58,7 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
     fmt::print(out, "report: {}\n", (a.run.dir / rundir::kReportHtmlFile).string());
     return;
   }
-  const bool face = p.load_component == "impact face";
+  const bool face = p.load_component == assess::LoadComponent::impact_face;
   const auto static_line = [](const assess::LoadFigures& F) {
     if (F.static_N) {
       return fmt::format("{} (settled from t = {:.3g} s; {}; {})", pages::format_force(F.static_N),

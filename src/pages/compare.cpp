@@ -66,7 +66,7 @@ void write_comparison(const std::vector<const assess::Assessment*>& runs,
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const assess::PierAssessment& p = runs[k]->main();
     // a series of format 1 has only the whole pier's force: dashed
-    const bool face = p.load_component == "impact face";
+    const bool face = p.load_component == assess::LoadComponent::impact_face;
     force.series.push_back({face ? names[k] : names[k] + " (whole pier, net)", p.t_s,
                             p.loads.filtered_N, colour(k), 1.8, !face});
     if (p.loads.reached) {

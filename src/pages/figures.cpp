@@ -59,7 +59,7 @@ RunFigures run_figures(const assess::Assessment& a) {
   const assess::PierAssessment& p = a.main();
   const assess::LoadFigures& L = p.loads;
   RunFigures f;
-  const bool face = p.load_component == "impact face";
+  const bool face = p.load_component == assess::LoadComponent::impact_face;
   {
     report::SvgLinePlot plot;
     plot.title = fmt::format("Streamwise force on {}, {} ({})", p.pier.label,

@@ -99,7 +99,8 @@ std::string static_text(const assess::LoadFigures& L) {
 }
 
 std::string load_name(const assess::PierAssessment& p) {
-  return p.load_component == "impact face" ? "impact face" : "whole pier (net)";
+  return p.load_component == assess::LoadComponent::impact_face ? "impact face"
+                                                                : "whole pier (net)";
 }
 
 std::string unresolved_mark(const std::string& note) {
@@ -251,7 +252,7 @@ std::vector<Row> design_rows(const assess::PierAssessment& p) {
 std::vector<Row> key_rows(const assess::Assessment& a) {
   const assess::PierAssessment& p = a.main();
   const assess::PierLoadFigures& f = p.pier_loads;
-  const bool face = p.load_component == "impact face";
+  const bool face = p.load_component == assess::LoadComponent::impact_face;
   const std::string no_face = "- (" + f.unavailable_reason + ")";
   std::vector<Row> rows;
   rows.push_back({"verdict", a.verdict.outcome == assess::Outcome::not_assessed

@@ -100,7 +100,7 @@ assess::RunRecord record(int format) {
 TEST(AssessPierLoads, FaceSettlesWhileTheNetLoadBalancesOut) {
   const assess::Assessment a = assess::assess_run(record(2));
   const assess::PierAssessment& p = a.main();
-  EXPECT_EQ(p.load_component, "impact face");
+  EXPECT_EQ(p.load_component, pierflow::assess::LoadComponent::impact_face);
   // The face: peak of the surge, static 30 N, amplification about 70 / 30.
   EXPECT_NEAR(p.loads.peak_N, 70.0, 0.5);
   EXPECT_NEAR(p.loads.peak_time_s, 1.0, 0.01);
@@ -165,7 +165,7 @@ TEST(AssessPierLoads, FaceSettlesWhileTheNetLoadBalancesOut) {
 TEST(AssessPierLoads, FormatOneIsAssessedOnTheNetLoad) {
   const assess::Assessment a = assess::assess_run(record(1));
   const assess::PierAssessment& p = a.main();
-  EXPECT_EQ(p.load_component, "whole pier");
+  EXPECT_EQ(p.load_component, pierflow::assess::LoadComponent::whole_pier);
   EXPECT_NEAR(p.loads.peak_N, 40.2, 0.5);
   EXPECT_EQ(p.loads.peak_N, p.net_loads.peak_N);
   EXPECT_FALSE(p.pier_loads.available);

@@ -238,7 +238,7 @@ struct PierAssessment {
   double width_normal_m = 0.0;  // D
   // `loads` is the streamwise load on the impact face (series format 2) or, from an older
   // series, the net streamwise load on the whole pier; `net_loads` is always the latter.
-  std::string load_component;                            // "impact face" | "whole pier"
+  LoadComponent load_component = LoadComponent::impact_face;
   std::vector<double> t_s, force_N, net_force_N, v_m_s;  // raw: of `loads`, of `net_loads`
   LoadFigures loads;
   LoadFigures net_loads;

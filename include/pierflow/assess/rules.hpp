@@ -24,6 +24,12 @@ inline constexpr std::array<std::string_view, 4> kFlowRegimeNames = {"none", "la
                                                                      "transitional", "turbulent"};
 std::string_view to_string(FlowRegime regime);
 
+// Which load of a pier its loads are: on its impact face (series format 2) or on the whole pier
+// (format 1, which has no face).
+enum class LoadComponent { impact_face, whole_pier };
+// "impact face" or "whole pier".
+std::string_view to_string(LoadComponent component);
+
 // The figures the rules look at (SI units), gathered from the assessment of the governing pier.
 struct RuleInputs {
   material::DebrisClass debris_class = material::DebrisClass::low_viscous;
@@ -37,7 +43,7 @@ struct RuleInputs {
   double approach_velocity_m_s = 0.0;
   double peak_N = 0.0;  // filtered, on `load_on`
   std::optional<double> static_N;
-  std::string load_on = "impact face";  // or "whole pier" (a series of format 1)
+  LoadComponent load_on = LoadComponent::impact_face;
   double runup_height_m = 0.0;          // simulated, above the bed
   double runup_empirical_m = 0.0;       // 1.6 v^2 / (2 g), above the flow surface
   double deposit_at_pier_m = 0.0;
