@@ -59,10 +59,17 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       if (o->resume.empty() && (o->sites.empty() || o->out.empty())) {
         throw InputError("batch: give the site files and --out, or --resume DIR");
       }
+      std::optional<Shard> shard;
+      if (*o->shard_option) shard = parse_shard(o->shard);
+      install_stop_handlers();
+      if (!o->resume.empty()) {
+        return run_batch(resume_batch(o->resume, shard, o->threads), std::cout, std::cerr,
+                         &stop_signal());
+      }
       BatchRequest request;
       for (const std::string& s : o->sites) request.sites.emplace_back(s);
       request.out_dir = o->out;
-      if (*o->shard_option) request.shard = parse_shard(o->shard);
+      request.shard = shard;
       if (*o->preset_option) request.overrides.preset = parse_preset(o->preset, "--preset");
       if (*o->dx_option) request.overrides.dx_m = o->dx_m;
       if (*o->duration_option) request.overrides.duration_s = o->duration_s;
@@ -71,12 +78,6 @@ void add_batch_command(CLI::App& cli, int& exit_code) {
       request.overrides.threads = o->threads;
       request.overrides.force = o->force;
       request.overrides.confirmed = o->confirmed;
-      if (!o->resume.empty()) {
-        RunRequest threads;
-        threads.threads = o->threads;
-        request = resume_batch(o->resume, request.shard, threads);
-      }
-      install_stop_handlers();
       return run_batch(request, std::cout, std::cerr, &stop_signal());
     });
   });

@@ -154,13 +154,7 @@ RunRequest overrides_from_json(const nlohmann::json& j) {
   const auto optional = [&](const char* key, std::optional<double>& v) {
     if (j.at(key).is_number()) v = j.at(key).get<double>();
   };
-  if (j.at("preset").is_string()) {
-    const std::string name = j.at("preset").get<std::string>();
-    for (std::size_t i = 0; i < site::kPresetNames.size(); ++i) {
-      if (site::kPresetNames[i] == name) r.preset = static_cast<site::Preset>(i);
-    }
-    if (!r.preset) throw InputError(fmt::format("unknown preset '{}'", name));
-  }
+  if (j.at("preset").is_string()) r.preset = parse_preset(j.at("preset"), "preset");
   optional("dx_m", r.dx_m);
   optional("duration_s", r.duration_s);
   if (j.at("closure").is_string()) r.closure = parse_closure(j.at("closure"), "closure");
@@ -274,8 +268,8 @@ int run_batch(const BatchRequest& given, std::ostream& out, std::ostream& err,
         prepared.run_dir = run_dir;
         e.site_name = prepared.site.name;
         e.run_dir = run_dir.filename();
-        fmt::print(out, "== {} ({}) -> {}{}\n", prepared.site.name, site.string(),
-                   run_dir.string(), continued ? ", resumed from its checkpoint" : "");
+        fmt::print(out, "== {} ({}) -> {}{}\n", prepared.site.name, site.string(), run_dir.string(),
+                   continued ? ", resumed from its checkpoint" : "");
         out.flush();
         site_code = run_one(prepared, err, stop_signal, e);
       }
@@ -324,12 +318,11 @@ int run_batch(const BatchRequest& given, std::ostream& out, std::ostream& err,
   return code;
 }
 
-BatchRequest resume_batch(const fs::path& dir, const std::optional<Shard>& shard,
-                          const RunRequest& overrides) {
+BatchRequest resume_batch(const fs::path& dir, const std::optional<Shard>& shard, int threads) {
   const fs::path file = dir / batch_file_name(shard);
   if (!fs::is_regular_file(file)) {
-    throw InputError(fmt::format("{}: holds no {}, so there is no batch{} to resume",
-                                 dir.string(), file.filename().string(), shard ? " shard" : ""));
+    throw InputError(fmt::format("{}: holds no {}, so there is no batch{} to resume", dir.string(),
+                                 file.filename().string(), shard ? " shard" : ""));
   }
   try {
     const nlohmann::json j = report::read_json_file(file);
@@ -347,7 +340,7 @@ BatchRequest resume_batch(const fs::path& dir, const std::optional<Shard>& shard
     request.shard = shard;
     request.overrides = overrides_from_json(j.at("overrides"));
     request.completed = j.at("completed").get<std::vector<std::string>>();
-    if (overrides.threads > 0) request.overrides.threads = overrides.threads;
+    if (threads > 0) request.overrides.threads = threads;
     return request;
   } catch (const InputError&) {
     throw;

@@ -393,8 +393,9 @@ RunOutcome RunSession::run() {
   outcome_.steps = solver_->steps();
   outcome_.sim_time_s = solver_->time();
   outcome_.wall_time_s = wall_time_s();
-  const bool resumable = outcome_.status == RunStatus::interrupted ||
-                         (outcome_.status == RunStatus::failed && !outcome_.verdict);
+  // (a completed run, assessed or not, has removed its checkpoint)
+  const bool resumable =
+      outcome_.status == RunStatus::interrupted || outcome_.status == RunStatus::failed;
   if (resumable && fs::exists(run_.run_dir / rundir::kCheckpointFile)) {
     outcome_.resume_command = resume_command(run_.run_dir);
   }

@@ -154,7 +154,7 @@ ResolvedMaterial resolve_material(const DebrisInput& input) {
 
   ResolvedMaterial m;
   m.mapping = input.mapping;
-  const double mapped_density = input.unit_weight_kN_m3 * 1000.0 / kGravity_m_s2;
+  const double mapped_density = density_of_unit_weight_kg_m3(input.unit_weight_kN_m3);
   const bool by_concentration = input.mapping == RheologyMapping::obrien_julien;
   Mapped mapped = map_density(mapped_density);
   double mapped_cohesion = kMappedCohesion_Pa;

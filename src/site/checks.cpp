@@ -222,7 +222,8 @@ void check_debris(const Site& site, Diagnostics& d) {
     return;
   }
   const double cv = material::concentration_of(
-      debris.unit_weight_kN_m3 * 1000.0 / material::kGravity_m_s2, debris.solids_density_kg_m3);
+      material::density_of_unit_weight_kg_m3(debris.unit_weight_kN_m3),
+      debris.solids_density_kg_m3);
   const material::Interval range = material::kConcentrationRange;
   if (range.contains(cv)) return;
   d.error(d.mark_of("debris.unit_weight_kN_m3"), "debris.unit_weight_kN_m3",

@@ -527,8 +527,7 @@ TEST(AppBatch, ResumeContinuesWhereTheBatchStopped) {
   ASSERT_EQ(driver::execute_run(driver::prepare_run(one), control).status,
             driver::RunStatus::interrupted);
 
-  driver::RunRequest threads;
-  threads.threads = 1;
+  const int threads = 1;
   const driver::BatchRequest again = driver::resume_batch(dir / "out", std::nullopt, threads);
   EXPECT_TRUE(again.resume);
   EXPECT_EQ(again.sites.size(), 3u);
@@ -576,8 +575,7 @@ TEST(AppBatch, ShardsResumeApartAndForceReplacesWhatCameBefore) {
         << err.str();
     EXPECT_TRUE(fs::exists(dir / "out" / ("batch-" + std::to_string(i) + "-of-2.json")));
   }
-  driver::RunRequest threads;
-  threads.threads = 1;
+  const int threads = 1;
   EXPECT_THROW(driver::resume_batch(dir / "out", std::nullopt, threads), driver::InputError);
   std::ostringstream out, err;
   const driver::BatchRequest first =

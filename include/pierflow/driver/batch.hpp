@@ -44,10 +44,10 @@ struct BatchRequest {
 };
 
 // The batch (the shard `shard`, for a sharded one) that `dir` holds, as its batch file recorded
-// it, to be continued; of `overrides` only threads counts. Throws InputError when `dir` holds no
-// such file or an unreadable one.
+// it, to be continued, with `threads` OpenMP threads when not 0. Throws InputError when `dir`
+// holds no such file or an unreadable one.
 BatchRequest resume_batch(const std::filesystem::path& dir, const std::optional<Shard>& shard,
-                          const RunRequest& overrides);
+                          int threads);
 
 // Runs and assesses every site of the shard into out_dir/<site>-<resolution>/ and writes
 // out_dir/index.html (index-<i>-of-<n>.html for a shard). Sites whose site.name another site

@@ -15,6 +15,10 @@ namespace pierflow::material {
 
 // Gravitational acceleration used to turn unit weight into density, m/s^2 (docs/material.md).
 inline constexpr double kGravity_m_s2 = 9.81;
+// Density of a unit weight, kg/m^3 from kN/m^3.
+constexpr double density_of_unit_weight_kg_m3(double unit_weight_kN_m3) {
+  return unit_weight_kN_m3 * 1000.0 / kGravity_m_s2;
+}
 
 // Critical Reynolds numbers of the flow (docs/theory.md eq. 24, after Liang et al. 2021):
 // laminar below the lower, where the laminar Bingham model holds, turbulent above the upper,
