@@ -14,6 +14,20 @@
 namespace pierflow::scene::detail {
 namespace {
 
+// The slope of the surface at a column from its neighbours' elevations before and after it
+// (NaN past the window's edge): of the two one-sided differences the one smaller in size, and 0
+// where they differ in sign (minmod, docs/terrain.md). On a smooth slope it is the slope; in a
+// column beside a step (a bed column under a channel's wall) it is its own side's, so that the
+// column keeps the normal of its own surface and not the step's.
+double limited_slope(double before, double at, double after, double dx) {
+  const double back = std::isnan(before) ? NAN : (at - before) / dx;
+  const double ahead = std::isnan(after) ? NAN : (after - at) / dx;
+  if (std::isnan(back)) return std::isnan(ahead) ? 0.0 : ahead;
+  if (std::isnan(ahead)) return back;
+  if (back * ahead <= 0.0) return 0.0;
+  return std::abs(back) < std::abs(ahead) ? back : ahead;
+}
+
 // The ground on the particle lattice: column (i, j) at (i + 1/2, j + 1/2) dx in the scene's
 // frame, its surface elevation, unit normal and the lowest ground within `reach` columns.
 class Ground {
@@ -24,10 +38,10 @@ class Ground {
     low_.resize(nx_ * ny_);
     for (std::size_t j = 0; j < ny_; ++j)
       for (std::size_t i = 0; i < nx_; ++i) {
-        const std::size_t i0 = i > 0 ? i - 1 : i, i1 = i + 1 < nx_ ? i + 1 : i;
-        const std::size_t j0 = j > 0 ? j - 1 : j, j1 = j + 1 < ny_ ? j + 1 : j;
-        const double gx = i1 > i0 ? (z(i1, j) - z(i0, j)) / ((i1 - i0) * dx) : 0.0;
-        const double gy = j1 > j0 ? (z(i, j1) - z(i, j0)) / ((j1 - j0) * dx) : 0.0;
+        const double gx =
+            limited_slope(i > 0 ? z(i - 1, j) : NAN, z(i, j), i + 1 < nx_ ? z(i + 1, j) : NAN, dx);
+        const double gy =
+            limited_slope(j > 0 ? z(i, j - 1) : NAN, z(i, j), j + 1 < ny_ ? z(i, j + 1) : NAN, dx);
         const double norm = std::sqrt(1.0 + gx * gx + gy * gy);
         normal_[j * nx_ + i] = {-gx / norm, -gy / norm, 1.0 / norm};
         double low = z(i, j);

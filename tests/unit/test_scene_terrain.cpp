@@ -139,6 +139,43 @@ TEST(SceneTerrain, GroundNormalsAndDepthsFollowAPlaneAndTheFrameStartsAtTheWindo
   });
 }
 
+// A channel 0.5 m wide cut 0.4 m into a plane falling 0.15 east: the bed columns beside the
+// banks keep the bed's normal and depth. A central difference across the bank (the step's
+// slope, 4 here) would turn their normal to the side and their depth to a fifth, making the
+// no-slip wall of the bed act on the fluid above them as if it stood beside it.
+TEST(SceneTerrain, BedColumnsBesideAChannelsBanksKeepTheBedsNormal) {
+  ScratchDir dir;
+  auto channel = [](double x, double y) {
+    const double bed = 5.0 - 0.15 * (x - kX0), yy = y - kY0;
+    return yy > 0.5 && yy < 1.0 ? bed : bed + 0.4;
+  };
+  write_grid(dir / "ground.asc", 40, 30, 0.05, channel);
+  const double dx = 0.05;
+  const Built b = build(dir,
+                        window(0.1, 1.9, 0.1, 1.4) + "  pond_elevation_m: 4.9\n" +
+                            "  pond_area: {x_min_m: " + std::to_string(kX0 + 0.1) + ", x_max_m: " +
+                            std::to_string(kX0 + 1.9) + ", y_min_m: " + std::to_string(kY0 + 0.5) +
+                            ", y_max_m: " + std::to_string(kY0 + 1.0) + "}\n",
+                        "piers: []\n", dx);
+  const double norm = std::sqrt(1.0 + 0.15 * 0.15);
+  const pierflow::sph::ParticleSet& p = b.scene.particles;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::boundary || p.x[i] < 2 * dx || p.x[i] > 1.8 - 2 * dx) continue;
+    const double ym = kY0 + 0.1 + p.y[i];  // map y
+    const bool beside_bank =
+        std::abs(ym - (kY0 + 0.525)) < 1e-6 || std::abs(ym - (kY0 + 0.975)) < 1e-6;
+    const double bed = 5.0 - 0.15 * (0.1 + p.x[i]);
+    if (!beside_bank || p.z[i] < bed - dx) continue;  // the top particle of those columns
+    EXPECT_NEAR(p.nx[i], 0.15 / norm, 1e-9) << "at y = " << ym - kY0;
+    EXPECT_NEAR(p.ny[i], 0.0, 1e-9);
+    EXPECT_NEAR(p.nz[i], 1.0 / norm, 1e-9);
+    EXPECT_NEAR(p.depth[i], (bed - p.z[i]) / norm, 1e-9);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2u * 32u);  // the two bed columns beside the banks, 32 columns along x
+}
+
 TEST(SceneTerrain, APondFillsTheGroundBelowItsLevelAndWallsStandOnTheListedSidesOnly) {
   ScratchDir dir;
   // a bowl: z = r^2 / 4 around (1.5, 1.0)
