@@ -7,19 +7,25 @@
 // usage: bench_dam_break [--steps N] [--threads 1,2] [--effects SET[,SET...]]
 //                        [--kernel cubic-spline|wendland-c2] [--h-over-dx X] [--dp M] [--skin S]
 //                        [--box N|NX,NY,NZ] [--rounds R]
+//        bench_dam_break --site FILE [--preset P | --dx M] [--closure C] [--artificial-viscosity A]
+//                        [--after S] [--steps N] [--threads 1,2] [--rounds R]
 // SET: newtonian, artificial-viscosity (the peer's physics), repulsion, bingham, closure,
 // bingham-closure, bingham-implicit (bingham with the implicit viscous step at a cap of
 // 5.8e5 Pa s), or all. --dp changes the spacing (default 0.0125 m, the peer's): the particle
 // count scales as dp^-3, for the scaling curve. --skin sets the Verlet skin (share of the
 // support). --box N replaces the tank by a fully periodic cube of N^3 fluid particles (NX,NY,NZ:
 // a box of NX x NY x NZ), no walls and no gravity, set moving as a Taylor-Green vortex (1 m/s):
-// the same composition at every size, for the solver's scaling alone. --rounds R makes the
-// solvers of all the thread counts at once and runs them in turn, R rounds of steps / R steps
-// each, and prints the speed-up of each thread count over the first one round by round: adjacent
-// in time, its rounds see the machine at about one speed. Each round also times the machine's own
-// ceiling: one loop of arithmetic run alone and then on each of the threads at once (in L1,
-// nothing shared), whose speed-up falls below the thread count when the host runs the vCPUs on
-// one physical core or takes cycles away; and, between the rounds, how long a cache line takes
+// the same composition at every size, for the solver's scaling alone. --site FILE times a site's
+// own scene instead, as `pierflow run FILE` builds it (its particles, settings and effect set at
+// t = 0; --preset, --dx, --closure and --artificial-viscosity as for the run) with no outputs: the
+// benchmark figure that a whole run of the site is compared with (docs/performance.md); --after S
+// runs S seconds of simulated time untimed first (a scene whose debris enters over time). --rounds
+// R makes the solvers of all the thread counts at once and runs them in turn, R rounds of steps / R
+// steps each, and prints the speed-up of each thread count over the first one round by round:
+// adjacent in time, its rounds see the machine at about one speed. Each round also times the
+// machine's own ceiling: one loop of arithmetic run alone and then on each of the threads at once
+// (in L1, nothing shared), whose speed-up falls below the thread count when the host runs the vCPUs
+// on one physical core or takes cycles away; and, between the rounds, how long a cache line takes
 // from one thread to the other and back (how far apart the host placed the two), by which the
 // speed-ups are also given apart for the rounds run with the vCPUs close and far apart.
 #include <omp.h>
@@ -35,13 +41,16 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "pierflow/driver/run.hpp"
 #include "pierflow/scene/lattice.hpp"
 #include "pierflow/sph/solver.hpp"
+#include "pierflow/study/plan.hpp"
 
 using namespace pierflow;
 
@@ -54,8 +63,9 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-const std::vector<std::string> kSets = {"newtonian", "artificial-viscosity", "repulsion", "bingham",
-                                        "closure",   "bingham-closure", "bingham-implicit"};
+const std::vector<std::string> kSets = {
+    "newtonian", "artificial-viscosity", "repulsion",       "bingham",
+    "closure",   "bingham-closure",      "bingham-implicit"};
 
 // The settings of one effect set on the peer's water (rho0 1000 kg/m^3, c0 = 20 sqrt(g hw)).
 bool configure(const std::string& set, sph::SolverSettings& s, double dp) {
@@ -104,9 +114,11 @@ struct Timed {
   double wall = 0.0;
   std::vector<double> round_s;
 
-  Timed(int t, const sph::SolverSettings& s, const sph::ParticleSet& particles)
+  // `after_s`: simulated seconds run untimed first (at least one step)
+  Timed(int t, const sph::SolverSettings& s, const sph::ParticleSet& particles, double after_s)
       : threads(t), solver(std::make_unique<sph::Solver>(s, particles)) {
-    solver->step();
+    do solver->step();
+    while (solver->time() < after_s);
     bytes_start = solver->memory_bytes();
     rebuilds_start = solver->list_rebuilds();
     before = solver->pass_times();
@@ -195,11 +207,12 @@ void report(const Timed& run, std::size_t n, int steps) {
       share(pt.forces_s, before.forces_s), share(pt.solve_s, before.solve_s),
       share(pt.integrate_s, before.integrate_s));
   if (const sph::Solver::ViscousStats& v = solver.viscous_stats(); v.solves > 0)
-    std::printf("threads %d: implicit viscous step: %.2f conjugate-gradient iterations a step "
-                "(at most %d)\n",
-                t, double(v.total_iterations) / double(v.solves), v.max_iterations);
+    std::printf(
+        "threads %d: implicit viscous step: %.2f conjugate-gradient iterations a step "
+        "(at most %d)\n",
+        t, double(v.total_iterations) / double(v.solves), v.max_iterations);
   std::printf(
-      "threads %d: memory %.0f bytes/particle after the first step, %.0f after the last "
+      "threads %d: memory %.0f bytes/particle before the timed steps, %.0f after them "
       "(store, grids, lists; peak resident %.0f bytes/particle%s); %.1f list entries per "
       "particle, %ld list rebuilds in %d steps\n",
       t, double(run.bytes_start) / n, double(solver.memory_bytes()) / n,
@@ -217,9 +230,21 @@ int main(int argc, char** argv) {
   double h_over_dx = 1.3, dp = 0.0125, skin = -1.0;
   std::array<int, 3> box{0, 0, 0};  // particles per axis of the periodic box, 0 for the tank
   int rounds = 1;
+  double after_s = 0.0;             // simulated time run before the timed steps
+  driver::RunRequest site_request;  // --site: the run of that site instead of the dam break
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a], value = argv[a + 1];
-    if (key == "--steps") {
+    if (key == "--site") {
+      site_request.site_file = value;
+    } else if (key == "--preset") {
+      site_request.preset = driver::parse_preset(value, "--preset");
+    } else if (key == "--after") {
+      after_s = std::atof(value.c_str());
+    } else if (key == "--closure") {
+      site_request.closure = driver::parse_closure(value, "--closure");
+    } else if (key == "--artificial-viscosity") {
+      site_request.artificial_viscosity_alpha = std::atof(value.c_str());
+    } else if (key == "--steps") {
       steps = std::atoi(value.c_str());
     } else if (key == "--threads") {
       threads.clear();
@@ -233,6 +258,8 @@ int main(int argc, char** argv) {
       h_over_dx = std::atof(value.c_str());
     } else if (key == "--dp") {
       dp = std::atof(value.c_str());
+    } else if (key == "--dx") {
+      site_request.dx_m = std::atof(value.c_str());
     } else if (key == "--skin") {
       skin = std::atof(value.c_str());
     } else if (key == "--box") {
@@ -272,6 +299,19 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // --site: the run's own scene, whose effect set is the one set timed
+  std::optional<driver::PreparedRun> site_run;
+  if (!site_request.site_file.empty()) {
+    try {
+      site_run = driver::prepare_run(site_request);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "--site: %s\n", e.what());
+      return 2;
+    }
+    const std::string key = study::scheme_key(site_run->scene.settings);
+    sets = {key.substr(0, key.find(','))};  // the effects, without the kernel and h/dx
+  }
+
   const double g = 9.81, hw = 0.3;
   std::map<std::pair<std::string, int>, double> rate;  // particle-steps/s by set and threads
   for (const std::string& set : sets) {
@@ -279,13 +319,17 @@ int main(int argc, char** argv) {
     s.dx_m = dp;
     s.h_over_dx = h_over_dx;
     s.kernel = kernel;
-    if (!configure(set, s, dp)) {
+    if (!site_run && !configure(set, s, dp)) {
       std::fprintf(stderr, "unknown effect set %s\n", set.c_str());
       return 2;
     }
     if (skin >= 0.0) s.neighbour_skin = skin;
     sph::ParticleSet set_particles;
-    if (box_n > 0) {
+    if (site_run) {
+      s = site_run->scene.settings;
+      if (skin >= 0.0) s.neighbour_skin = skin;
+      set_particles = site_run->scene.particles;
+    } else if (box_n > 0) {
       const std::array<double, 3> len{box[0] * dp, box[1] * dp, box[2] * dp};
       std::array<double, 3> k;
       for (int a = 0; a < 3; ++a) k[a] = 2.0 * std::numbers::pi / len[a];
@@ -314,8 +358,11 @@ int main(int argc, char** argv) {
     std::printf(
         "%s: %zu particles (%zu fluid), dp = %.4f m, kernel %s, h/dx = %.2f, "
         "effects %s, %d steps\n",
-        box_n > 0 ? "periodic box" : "dam break", n, set_particles.count(sph::Kind::fluid), dp,
-        std::string(sph::to_string(kernel)).c_str(), h_over_dx, set.c_str(), steps);
+        site_run    ? site_run->site.name.c_str()
+        : box_n > 0 ? "periodic box"
+                    : "dam break",
+        n, set_particles.count(sph::Kind::fluid), s.dx_m,
+        std::string(sph::to_string(s.kernel)).c_str(), s.h_over_dx, set.c_str(), steps);
     // One solver per thread count. With --rounds 1 each runs its steps in turn, made and freed
     // one after the other; with more rounds all are made first and take turns, steps / rounds at
     // a time, so that the machine's drift in speed (tens of percent within minutes on a shared
@@ -324,7 +371,7 @@ int main(int argc, char** argv) {
     runs.reserve(threads.size());
     auto start = [&](int t) {
       omp_set_num_threads(t);
-      runs.emplace_back(t, s, set_particles);
+      runs.emplace_back(t, s, set_particles, after_s);
     };
     if (rounds > 1)
       for (int t : threads) start(t);
