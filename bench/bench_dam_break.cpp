@@ -236,12 +236,18 @@ int main(int argc, char** argv) {
     const std::string key = argv[a], value = argv[a + 1];
     if (key == "--site") {
       site_request.site_file = value;
-    } else if (key == "--preset") {
-      site_request.preset = driver::parse_preset(value, "--preset");
+    } else if (key == "--preset" || key == "--closure") {
+      try {
+        if (key == "--preset")
+          site_request.preset = driver::parse_preset(value, "--preset");
+        else
+          site_request.closure = driver::parse_closure(value, "--closure");
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+      }
     } else if (key == "--after") {
       after_s = std::atof(value.c_str());
-    } else if (key == "--closure") {
-      site_request.closure = driver::parse_closure(value, "--closure");
     } else if (key == "--artificial-viscosity") {
       site_request.artificial_viscosity_alpha = std::atof(value.c_str());
     } else if (key == "--steps") {
