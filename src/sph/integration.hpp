@@ -29,39 +29,11 @@ inline bool finite_all(double a, double b, double c) {
   return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
 }
 
-// A finite position beyond a non-periodic side of the domain.
-inline bool outside(const Domain& dom, double x, double y, double z) {
-  const double q[3] = {x, y, z};
-  for (int a = 0; a < 3; ++a)
-    if (!dom.periodic[a] && (q[a] < dom.lo[a] || q[a] > dom.hi[a])) return true;
-  return false;
-}
-
-// Fluid that left the domain (over an open edge, say) takes no further part: it is marked
-// excluded and moved to the front of the excluded part, scanning in index order, so the new
-// order does not depend on the threads. The move keeps the store's layout (particles.hpp): the
-// leaving particle changes places with the last active one, then with the last of an inlet's
-// reserve, which so takes the slot at the front of the reserve; without a reserve the second
-// exchange is with itself.
-inline void exclude_outflow(ParticleStore& P, const Domain& dom) {
-  std::size_t i = 0;
-  while (i < P.fluid_count) {
-    if (outside(dom, P.x[i], P.y[i], P.z[i])) {
-      --P.fluid_count;
-      P.swap_particles(i, P.fluid_count);
-      --P.reserve_end;
-      if (P.reserve_end != P.fluid_count) P.swap_particles(P.fluid_count, P.reserve_end);
-      P.kind[P.reserve_end] = Kind::excluded;
-    } else {
-      ++i;
-    }
-  }
-}
-
 }  // namespace detail
 
 // The leap-frog kick/drift (eqs. 20-21) of the fluid and the density of the live walls over
-// the step dt, with the health check; fluid that left the domain is excluded.
+// the step dt, with the health check. Fluid that left the domain is excluded at the next
+// rebuild of the lists (list_rebuild.hpp).
 template <class Shape, class EffectsT>
 inline void StepKernel<Shape, EffectsT>::integrate(Solver& s, double dt) {
   ParticleStore& P = s.store_;
@@ -72,7 +44,6 @@ inline void StepKernel<Shape, EffectsT>::integrate(Solver& s, double dt) {
   const double half = 0.5 * dt;
   const double max_dev = st.max_density_deviation;
   const TaitEos eos(rho0, st.c0_m_s);
-  const Domain& dom = s.fluid_grid_.domain();
   const std::size_t wall_begin = P.wall_begin;
   const double* xb = s.impl_->xb.data();
   const double* yb = s.impl_->yb.data();
@@ -80,11 +51,10 @@ inline void StepKernel<Shape, EffectsT>::integrate(Solver& s, double dt) {
   auto healthy = [&](double rho) {
     return std::isfinite(rho) && std::abs(rho / rho0 - 1.0) <= max_dev;
   };
-  std::size_t bad = n;   // lowest index failing the health check
-  std::size_t left = 0;  // fluid particles that left the domain in this step
-  double move2 = 0.0;    // largest squared displacement since the lists were built
+  std::size_t bad = n;  // lowest index failing the health check
+  double move2 = 0.0;   // largest squared displacement since the lists were built
   const Solver::Impl& im = *s.impl_;
-#pragma omp parallel reduction(min : bad) reduction(+ : left) reduction(max : move2)
+#pragma omp parallel reduction(min : bad) reduction(max : move2)
   {
     // the fluid on the threads of the momentum pass just run (its shares)
     const std::array<double*, 11> written{
@@ -100,7 +70,6 @@ inline void StepKernel<Shape, EffectsT>::integrate(Solver& s, double dt) {
       P.vz[i] = P.vhz[i] + half * P.az[i];
       const double mx = P.x[i] - xb[i], my = P.y[i] - yb[i], mz = P.z[i] - zb[i];
       move2 = std::max(move2, mx * mx + my * my + mz * mz);
-      left += detail::outside(dom, P.x[i], P.y[i], P.z[i]);
       const bool ok = detail::finite_all(P.x[i], P.y[i], P.z[i]) &&
                       detail::finite_all(P.vx[i], P.vy[i], P.vz[i]) && healthy(P.rho[i]);
       if (!ok) bad = std::min<std::size_t>(bad, i);
@@ -125,10 +94,6 @@ inline void StepKernel<Shape, EffectsT>::integrate(Solver& s, double dt) {
   ++s.steps_;
   s.impl_->max_move2 = move2;
   if (bad < n) s.report_instability(bad);
-  if (left > 0) {
-    detail::exclude_outflow(P, dom);
-    s.impl_->rebuild = true;  // indices moved: the lists are stale
-  }
 }
 
 }  // namespace pierflow::sph

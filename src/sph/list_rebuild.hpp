@@ -19,17 +19,53 @@
 
 namespace pierflow::sph {
 
-// Re-sorts the active fluid by cell and rebuilds the neighbour lists for pairs within
-// radius_m (support + skin). Periodic coordinates are wrapped here only, so that the image
-// shifts of the lists stay right until the next rebuild. After a checkpoint load the lists are
-// rebuilt from the saved build positions, exactly as the saved run had them.
+namespace detail {
+
+// A finite position beyond a non-periodic side of the domain.
+inline bool outside(const Domain& dom, double x, double y, double z) {
+  const double q[3] = {x, y, z};
+  for (int a = 0; a < 3; ++a)
+    if (!dom.periodic[a] && (q[a] < dom.lo[a] || q[a] > dom.hi[a])) return true;
+  return false;
+}
+
+// Fluid that left the domain (over an open edge, say) takes no further part from the next
+// rebuild of the lists on, where it is marked excluded and moved to the front of the excluded
+// part, scanning in index order, so that the new order does not depend on the threads. The move
+// keeps the store's layout (particles.hpp): the leaving particle changes places with the last
+// active one, then with the last of an inlet's reserve, which so takes the slot at the front of
+// the reserve; without a reserve the second exchange is with itself. Until that rebuild (due once
+// some particle has moved half the skin, or a new inflow layer entered) it moves on as before,
+// so that outflow forces no rebuild of its own; Solver::excluded_count counts those marked.
+inline void exclude_outflow(ParticleStore& P, const Domain& dom) {
+  std::size_t i = 0;
+  while (i < P.fluid_count) {
+    if (outside(dom, P.x[i], P.y[i], P.z[i])) {
+      --P.fluid_count;
+      P.swap_particles(i, P.fluid_count);
+      --P.reserve_end;
+      if (P.reserve_end != P.fluid_count) P.swap_particles(P.fluid_count, P.reserve_end);
+      P.kind[P.reserve_end] = Kind::excluded;
+    } else {
+      ++i;
+    }
+  }
+}
+
+}  // namespace detail
+
+// Excludes the fluid that left the domain, re-sorts the active fluid by cell and rebuilds the
+// neighbour lists for pairs within radius_m (support + skin). Periodic coordinates are wrapped here
+// only, so that the image shifts of the lists stay right until the next rebuild. After a checkpoint
+// load the lists are rebuilt from the saved build positions, exactly as the saved run had them.
 template <class Shape, class EffectsT>
 inline void StepKernel<Shape, EffectsT>::rebuild_lists(Solver& s, double radius_m) {
   ParticleStore& P = s.store_;
   Solver::Impl& im = *s.impl_;
+  const Domain& dom = s.fluid_grid_.domain();
+  if (!im.keep_listed) detail::exclude_outflow(P, dom);
   const std::size_t nf = P.fluid_count;
   if (!im.keep_listed) {
-    const Domain& dom = s.fluid_grid_.domain();
     Field<double>* pos[3] = {&P.x, &P.y, &P.z};
     for (int a = 0; a < 3; ++a) {
       if (!dom.periodic[a]) continue;
