@@ -19,6 +19,7 @@
 
 #include "../unit/esri_grid.hpp"
 #include "../unit/report_scratch_dir.hpp"
+#include "../unit/terrain_keys.hpp"
 #include "pierflow/assess/assessment.hpp"
 #include "pierflow/driver/run.hpp"
 #include "pierflow/report/atomic_file.hpp"
@@ -49,20 +50,12 @@ std::string site_text() {
          "debris: {class: low-viscous, unit_weight_kN_m3: 12}\n"
          "scene:\n"
          "  type: terrain\n"
-         "  elevation_model: channel.asc\n"
-         "  window: {x_min_m: " +
-         std::to_string(kX0 + 0.05) + ", x_max_m: " + std::to_string(kX0 + 2.95) +
-         ", y_min_m: " + std::to_string(kY0 + 0.05) + ", y_max_m: " + std::to_string(kY0 + 1.15) +
-         "}\n"
-         "  walls: [north, south]\n"
-         "  inflow:\n"
-         "    x1_m: " +
-         std::to_string(kX0 + 0.4) + "\n    y1_m: " + std::to_string(kY0 + 0.1) +
-         "\n    x2_m: " + std::to_string(kX0 + 0.4) + "\n    y2_m: " + std::to_string(kY0 + 1.1) +
-         "\n    max_velocity_m_s: 1.0\n"
-         "    hydrograph: {peak_discharge_m3_s: 0.03, volume_m3: 0.045, time_to_peak_s: 0.5}\n"
-         "piers:\n  - {diameter_m: 0.16, height_m: 0.5, " +
-         at(1.8, 0.6) +
+         "  elevation_model: channel.asc\n" +
+         test::area_keys("window", kX0 + 0.05, kX0 + 2.95, kY0 + 0.05, kY0 + 1.15) +
+         "  walls: [north, south]\n" +
+         test::inflow_keys(kX0 + 0.4, kY0 + 0.1, kX0 + 0.4, kY0 + 1.1, 1.0,
+                           "{peak_discharge_m3_s: 0.03, volume_m3: 0.045, time_to_peak_s: 0.5}") +
+         "piers:\n  - {diameter_m: 0.16, height_m: 0.5, " + at(1.8, 0.6) +
          "}\n"
          "simulation: {dx_m: 0.04, duration_s: 2.4, output_interval_s: 0.3}\n";
 }

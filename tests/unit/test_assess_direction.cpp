@@ -32,6 +32,7 @@
 #include "pierflow/assess/assessment.hpp"
 #include "pierflow/report/vtu.hpp"
 #include "report_scratch_dir.hpp"
+#include "series_columns.hpp"
 
 using namespace pierflow;
 using namespace pierflow::assess;
@@ -169,10 +170,7 @@ RunRecord record(double deg, const report::test::ScratchDir& dir, bool reached,
   L.face_width_m = 2.0 * kRadius;
   L.band_edges_z_m = {0.0, 0.1, 0.2};
   r.series_piers = {L};
-  r.columns = {"t_s",       "Fx_N",     "Fy_N",         "Fz_N",       "vx_m_s",
-               "vy_m_s",    "vz_m_s",   "v_impact_m_s", "face_Fx_N",  "face_Fy_N",
-               "face_Fz_N", "face_F_N", "face_M_N_m",   "face_zR_m",  "F_N",
-               "shear_N",   "M_N_m",    "zR_m",         "face_p1_Pa", "face_p2_Pa"};
+  r.columns = test::one_pier_series_columns();
   r.series.assign(r.columns.size(), {});
   for (int i = 0; i < 4000; ++i) {
     const double t = i / kRate_Hz;

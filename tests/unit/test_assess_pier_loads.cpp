@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pierflow/assess/assessment.hpp"
+#include "series_columns.hpp"
 
 using namespace pierflow;
 
@@ -49,14 +50,8 @@ assess::RunRecord record(int format) {
     L.band_edges_z_m = {0.0, 0.1, 0.2};
     r.series_piers = {L};
   }
-  r.columns = {"t_s", "Fx_N", "Fy_N", "Fz_N", "vx_m_s", "vy_m_s", "vz_m_s", "v_impact_m_s"};
-  if (format >= 2) {
-    for (const char* c :
-         {"face_Fx_N", "face_Fy_N", "face_Fz_N", "face_F_N", "face_M_N_m", "face_zR_m", "F_N",
-          "shear_N", "M_N_m", "zR_m", "face_p1_Pa", "face_p2_Pa"}) {
-      r.columns.push_back(c);
-    }
-  }
+  r.columns = test::one_pier_series_columns();
+  if (format < 2) r.columns.resize(test::kFormat1Columns);
   r.series.assign(r.columns.size(), {});
   for (int i = 0; i < 4000; ++i) {
     const double t = i / kRate_Hz;

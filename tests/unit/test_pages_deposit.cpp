@@ -11,6 +11,7 @@
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/site/site.hpp"
 #include "report_scratch_dir.hpp"
+#include "terrain_keys.hpp"
 
 using namespace pierflow;
 namespace fs = std::filesystem;
@@ -29,16 +30,12 @@ std::string site_text() {
   auto s = [](double v) { return std::to_string(v); };
   return "site: {name: slope}\n"
          "debris: {class: low-viscous, unit_weight_kN_m3: 12}\n"
-         "scene:\n  type: terrain\n  elevation_model: slope.asc\n"
-         "  window: {x_min_m: " +
-         s(kX0 + 0.05) + ", x_max_m: " + s(kX0 + 2.95) + ", y_min_m: " + s(kY0 + 0.05) +
-         ", y_max_m: " + s(kY0 + 1.15) + "}\n  inflow:\n    x1_m: " + s(kX0 + 0.4) +
-         "\n    y1_m: " + s(kY0 + 0.1) + "\n    x2_m: " + s(kX0 + 0.4) +
-         "\n    y2_m: " + s(kY0 + 1.1) +
-         "\n    max_velocity_m_s: 1.0\n"
-         "    hydrograph: {peak_discharge_m3_s: 0.03, volume_m3: 0.045, time_to_peak_s: 0.5}\n"
-         "piers:\n  - {diameter_m: 0.16, height_m: 0.5, x_m: " +
-         s(kX0 + 1.8) + ", y_m: " + s(kY0 + 0.6) +
+         "scene:\n  type: terrain\n  elevation_model: slope.asc\n" +
+         test::area_keys("window", kX0 + 0.05, kX0 + 2.95, kY0 + 0.05, kY0 + 1.15) +
+         test::inflow_keys(kX0 + 0.4, kY0 + 0.1, kX0 + 0.4, kY0 + 1.1, 1.0,
+                           "{peak_discharge_m3_s: 0.03, volume_m3: 0.045, time_to_peak_s: 0.5}") +
+         "piers:\n  - {diameter_m: 0.16, height_m: 0.5, x_m: " + s(kX0 + 1.8) +
+         ", y_m: " + s(kY0 + 0.6) +
          "}\nsimulation: {dx_m: 0.04, duration_s: 2.4, output_interval_s: 0.3}\n";
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "esri_grid.hpp"
 #include "pierflow/material/material.hpp"
@@ -15,6 +16,7 @@
 #include "pierflow/site/site.hpp"
 #include "report_scratch_dir.hpp"
 #include "scene_invariants.hpp"
+#include "terrain_keys.hpp"
 
 namespace {
 
@@ -49,10 +51,19 @@ Built build(const ScratchDir& dir, const std::string& scene_keys, const std::str
   return b;
 }
 
+// The window, or another area key, from offsets to the grids' corner.
+std::string area(std::string_view key, double x0, double x1, double y0, double y1) {
+  return pierflow::test::area_keys(key, kX0 + x0, kX0 + x1, kY0 + y0, kY0 + y1);
+}
 std::string window(double x0, double x1, double y0, double y1) {
-  return "  window: {x_min_m: " + std::to_string(kX0 + x0) +
-         ", x_max_m: " + std::to_string(kX0 + x1) + ", y_min_m: " + std::to_string(kY0 + y0) +
-         ", y_max_m: " + std::to_string(kY0 + y1) + "}\n";
+  return area("window", x0, x1, y0, y1);
+}
+
+// An inflow section across x = kX0 + x from kY0 + y1 to kY0 + y2.
+std::string inflow_across(double x, double y1, double y2, double max_velocity,
+                          std::string_view hydrograph) {
+  return pierflow::test::inflow_keys(kX0 + x, kY0 + y1, kX0 + x, kY0 + y2, max_velocity,
+                                     hydrograph);
 }
 
 // A slope of 0.3 falling east, a cliff 0.35 m high at x = 1.0 m, a flat floor beyond.
@@ -153,9 +164,7 @@ TEST(SceneTerrain, BedColumnsBesideAChannelsBanksKeepTheBedsNormal) {
   const double dx = 0.05;
   const Built b = build(dir,
                         window(0.1, 1.9, 0.1, 1.4) + "  pond_elevation_m: 4.9\n" +
-                            "  pond_area: {x_min_m: " + std::to_string(kX0 + 0.1) + ", x_max_m: " +
-                            std::to_string(kX0 + 1.9) + ", y_min_m: " + std::to_string(kY0 + 0.5) +
-                            ", y_max_m: " + std::to_string(kY0 + 1.0) + "}\n",
+                            area("pond_area", 0.1, 1.9, 0.5, 1.0),
                         "piers: []\n", dx);
   const double norm = std::sqrt(1.0 + 0.15 * 0.15);
   const pierflow::sph::ParticleSet& p = b.scene.particles;
@@ -246,11 +255,8 @@ TEST(SceneTerrain, TheInflowSectionFacesDownhillAndHoldsThePeakAtMaxVelocity) {
   };
   write_grid(dir / "ground.asc", 60, 40, 0.05, channel);
   const double dx = 0.05;
-  const std::string inflow =
-      "  inflow:\n    x1_m: " + std::to_string(kX0 + 0.6) +
-      "\n    y1_m: " + std::to_string(kY0 + 0.35) + "\n    x2_m: " + std::to_string(kX0 + 0.6) +
-      "\n    y2_m: " + std::to_string(kY0 + 1.65) + "\n    max_velocity_m_s: 1.5\n" +
-      "    hydrograph: {peak_discharge_m3_s: 0.06, volume_m3: 0.6, time_to_peak_s: 2}\n";
+  const std::string inflow = inflow_across(
+      0.6, 0.35, 1.65, 1.5, "{peak_discharge_m3_s: 0.06, volume_m3: 0.6, time_to_peak_s: 2}");
   const Built b = build(dir, window(0.05, 2.95, 0.05, 0.95 + 1.0) + inflow, "piers: []\n", dx);
   const pierflow::sph::InletSettings& in = b.scene.settings.inlet;
   ASSERT_TRUE(in.enabled());
@@ -264,11 +270,8 @@ TEST(SceneTerrain, TheInflowSectionFacesDownhillAndHoldsThePeakAtMaxVelocity) {
   EXPECT_EQ(in.discharge.size(), 3u);
   EXPECT_EQ(b.scene.approach_direction, (std::array<double, 2>{1.0, 0.0}));
   // a peak the section cannot carry below its banks is refused
-  const std::string flood =
-      "  inflow:\n    x1_m: " + std::to_string(kX0 + 0.6) +
-      "\n    y1_m: " + std::to_string(kY0 + 0.35) + "\n    x2_m: " + std::to_string(kX0 + 0.6) +
-      "\n    y2_m: " + std::to_string(kY0 + 1.65) + "\n    max_velocity_m_s: 0.2\n" +
-      "    hydrograph: {peak_discharge_m3_s: 3, volume_m3: 30, time_to_peak_s: 2}\n";
+  const std::string flood = inflow_across(
+      0.6, 0.35, 1.65, 0.2, "{peak_discharge_m3_s: 3, volume_m3: 30, time_to_peak_s: 2}");
   try {
     build(dir, window(0.05, 2.95, 0.05, 1.95) + flood, "piers: []\n", dx);
     ADD_FAILURE() << "an overtopping inflow was accepted";
@@ -289,11 +292,8 @@ TEST(SceneTerrain, TheInflowSectionsLayerIsTheLowestPointsOfTheSectionUpItsBanks
   };
   write_grid(dir / "ground.asc", 80, 30, 0.02, channel);
   const double dx = 0.02;
-  const std::string inflow =
-      "  inflow:\n    x1_m: " + std::to_string(kX0 + 0.2) +
-      "\n    y1_m: " + std::to_string(kY0 + 0.12) + "\n    x2_m: " + std::to_string(kX0 + 0.2) +
-      "\n    y2_m: " + std::to_string(kY0 + 0.48) + "\n    max_velocity_m_s: 1.0\n" +
-      "    hydrograph: {peak_discharge_m3_s: 0.006, volume_m3: 0.012, time_to_peak_s: 1}\n";
+  const std::string inflow = inflow_across(
+      0.2, 0.12, 0.48, 1.0, "{peak_discharge_m3_s: 0.006, volume_m3: 0.012, time_to_peak_s: 1}");
   const Built b = build(dir, window(0.02, 1.58, 0.02, 0.58) + inflow, "piers: []\n", dx);
   const pierflow::sph::InletSettings& in = b.scene.settings.inlet;
   ASSERT_EQ(in.points.size(), 15u);  // ceil(0.006 / (1.0 * 0.02^2))

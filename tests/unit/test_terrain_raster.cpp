@@ -62,6 +62,16 @@ struct Tiff {
   std::vector<double> values;  // ny * nx, file order
 };
 
+// A 2 x 2 model in EPSG `epsg` with the geotransform `gt`, elevations 1 to 4.
+Tiff two_by_two(int epsg, const std::array<double, 6>& gt) {
+  Tiff t;
+  t.nx = t.ny = 2;
+  t.epsg = epsg;
+  std::copy(gt.begin(), gt.end(), t.gt);
+  t.values = {1, 2, 3, 4};
+  return t;
+}
+
 void write_tiff(const fs::path& file, const Tiff& t) {
   GDALAllRegister();
   GDALDriverH driver = GDALGetDriverByName("GTiff");
@@ -302,13 +312,7 @@ TEST(TerrainRaster, FeetCrsConvertsCoordinatesAndElevations) {
 
 TEST(TerrainRaster, GeographicCrsIsRefused) {
   ScratchDir dir;
-  Tiff t;
-  t.nx = t.ny = 2;
-  t.epsg = 4326;
-  const double gt[6] = {99.0, 0.001, 0.0, 30.0, 0.0, -0.001};
-  std::copy(std::begin(gt), std::end(gt), t.gt);
-  t.values = {1, 2, 3, 4};
-  write_tiff(dir / "wgs84.tif", t);
+  write_tiff(dir / "wgs84.tif", two_by_two(4326, {99.0, 0.001, 0.0, 30.0, 0.0, -0.001}));
   const std::string message = raster_error([&] { pt::read_raster(dir / "wgs84.tif"); });
   EXPECT_TRUE(contains(message, "a geographic CRS (degrees) cannot be meshed")) << message;
   EXPECT_TRUE(contains(message, "reproject the model to a projected CRS in metres")) << message;
@@ -316,13 +320,7 @@ TEST(TerrainRaster, GeographicCrsIsRefused) {
 
 TEST(TerrainRaster, RotatedGeotransformIsRefused) {
   ScratchDir dir;
-  Tiff t;
-  t.nx = t.ny = 2;
-  t.epsg = 32633;
-  const double gt[6] = {350000.0, 10.0, 0.5, 5600000.0, 0.0, -10.0};
-  std::copy(std::begin(gt), std::end(gt), t.gt);
-  t.values = {1, 2, 3, 4};
-  write_tiff(dir / "rotated.tif", t);
+  write_tiff(dir / "rotated.tif", two_by_two(32633, {350000.0, 10.0, 0.5, 5600000.0, 0.0, -10.0}));
   EXPECT_TRUE(contains(raster_error([&] { pt::read_raster(dir / "rotated.tif"); }), "rotated"));
 }
 

@@ -17,6 +17,7 @@
 #include <variant>
 
 #include "../unit/report_scratch_dir.hpp"
+#include "../unit/terrain_keys.hpp"
 #include "pierflow/driver/run.hpp"
 #include "pierflow/report/atomic_file.hpp"
 #include "pierflow/site/site.hpp"
@@ -74,20 +75,13 @@ void write_flume_dem(const fs::path& file) {
 std::string terrain_site(double pond_elevation_m) {
   return "site: {name: flume-case4-terrain}\n"
          "debris: {class: viscous, unit_weight_kN_m3: 18.7371}\n"
-         "scene:\n  type: terrain\n  elevation_model: flume.asc\n"
-         "  window: {x_min_m: " +
-         at(kX0 - 5.12) + ", x_max_m: " + at(kX0 + kPlatform) + ", y_min_m: " + at(kY0 - 1.58) +
-         ", y_max_m: " + at(kY0 + 1.58) +
-         "}\n"
-         "  pond_elevation_m: " +
-         at(pond_elevation_m) +
-         "\n"
-         "  pond_area: {x_min_m: " +
-         at(kX0 - kTrough - kTank) + ", x_max_m: " + at(kX0 - kTrough) +
-         ", y_min_m: " + at(kY0 - 0.5 * kWidth) + ", y_max_m: " + at(kY0 + 0.5 * kWidth) +
-         "}\n"
-         "piers:\n  - {shape: cylinder, diameter_m: 0.30, height_m: 0.6, x_m: " +
-         at(kX0 + 0.54) + ", y_m: " + at(kY0) +
+         "scene:\n  type: terrain\n  elevation_model: flume.asc\n" +
+         test::area_keys("window", kX0 - 5.12, kX0 + kPlatform, kY0 - 1.58, kY0 + 1.58) +
+         "  pond_elevation_m: " + at(pond_elevation_m) + "\n" +
+         test::area_keys("pond_area", kX0 - kTrough - kTank, kX0 - kTrough, kY0 - 0.5 * kWidth,
+                         kY0 + 0.5 * kWidth) +
+         "piers:\n  - {shape: cylinder, diameter_m: 0.30, height_m: 0.6, x_m: " + at(kX0 + 0.54) +
+         ", y_m: " + at(kY0) +
          "}\n"
          "simulation: {preset: quick, duration_s: 10.0, output_interval_s: 0.05}\n";
 }

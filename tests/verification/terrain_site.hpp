@@ -8,6 +8,7 @@
 
 #include "../unit/esri_grid.hpp"
 #include "../unit/report_scratch_dir.hpp"
+#include "../unit/terrain_keys.hpp"
 #include "pierflow/material/material.hpp"
 #include "pierflow/scene/scene.hpp"
 #include "pierflow/site/site.hpp"

@@ -41,11 +41,9 @@ TEST(TerrainBasin, PondAtRestIsHydrostaticAndStaysAboveTheGround) {
   const std::string yaml =
       "site: {name: basin}\n"
       "debris: {class: low-viscous, unit_weight_kN_m3: 9.81}\n"
-      "scene:\n  type: terrain\n  elevation_model: ground.asc\n"
-      "  window: {x_min_m: " +
-      std::to_string(kX0 + 0.02) + ", x_max_m: " + std::to_string(kX0 + 0.58) +
-      ", y_min_m: " + std::to_string(kY0 + 0.02) + ", y_max_m: " + std::to_string(kY0 + 0.58) +
-      "}\n  pond_elevation_m: " + std::to_string(pond) +
+      "scene:\n  type: terrain\n  elevation_model: ground.asc\n" +
+      test::area_keys("window", kX0 + 0.02, kX0 + 0.58, kY0 + 0.02, kY0 + 0.58) +
+      "  pond_elevation_m: " + std::to_string(pond) +
       "\npiers: []\nsimulation: {dx_m: 0.02, duration_s: 2}\n";
   const verification::TerrainCase c = verification::build_terrain(dir, yaml);
   const double ox = c.scene.map_origin_m[0], oy = c.scene.map_origin_m[1];

@@ -27,10 +27,6 @@ double channel(double x, double y) {
   return 20.0 - 0.1 * (x - kX0) + std::clamp(off - 0.1, 0.0, 0.15);
 }
 
-std::string at(double x) {
-  return std::to_string(x);
-}
-
 }  // namespace
 
 TEST(TerrainMassBalance, PondPlusInflowIsFluidPlusOutflowAtEveryStep) {
@@ -44,21 +40,11 @@ TEST(TerrainMassBalance, PondPlusInflowIsFluidPlusOutflowAtEveryStep) {
   const std::string yaml =
       "site: {name: channel}\n"
       "debris: {class: low-viscous, unit_weight_kN_m3: 14}\n"
-      "scene:\n  type: terrain\n  elevation_model: ground.asc\n"
-      "  window: {x_min_m: " +
-      at(kX0) + ", x_max_m: " + at(kX0 + 1.6) + ", y_min_m: " + at(kY0) +
-      ", y_max_m: " + at(kY0 + 0.6) +
-      "}\n"
-      "  pond_elevation_m: 19.965\n"
-      "  pond_area: {x_min_m: " +
-      at(kX0 + 0.6) + ", x_max_m: " + at(kX0 + 0.8) + ", y_min_m: " + at(kY0) +
-      ", y_max_m: " + at(kY0 + 0.6) +
-      "}\n"
-      "  inflow:\n    x1_m: " +
-      at(kX0 + 0.2) + "\n    y1_m: " + at(kY0 + 0.12) + "\n    x2_m: " + at(kX0 + 0.2) +
-      "\n    y2_m: " + at(kY0 + 0.48) +
-      "\n    max_velocity_m_s: 1.0\n"
-      "    hydrograph: {peak_discharge_m3_s: 0.006, volume_m3: 0.012, time_to_peak_s: 1}\n"
+      "scene:\n  type: terrain\n  elevation_model: ground.asc\n" +
+      test::area_keys("window", kX0, kX0 + 1.6, kY0, kY0 + 0.6) + "  pond_elevation_m: 19.965\n" +
+      test::area_keys("pond_area", kX0 + 0.6, kX0 + 0.8, kY0, kY0 + 0.6) +
+      test::inflow_keys(kX0 + 0.2, kY0 + 0.12, kX0 + 0.2, kY0 + 0.48, 1.0,
+                        "{peak_discharge_m3_s: 0.006, volume_m3: 0.012, time_to_peak_s: 1}") +
       "piers: []\nsimulation: {dx_m: 0.02, duration_s: 3}\n";
   const verification::TerrainCase c = verification::build_terrain(dir, yaml);
   const sph::SolverSettings& s = c.scene.settings;
