@@ -329,11 +329,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "unknown effect set %s\n", set.c_str());
       return 2;
     }
-    if (skin >= 0.0) s.neighbour_skin = skin;
     sph::ParticleSet set_particles;
     if (site_run) {
       s = site_run->scene.settings;
-      if (skin >= 0.0) s.neighbour_skin = skin;
       set_particles = site_run->scene.particles;
     } else if (box_n > 0) {
       const std::array<double, 3> len{box[0] * dp, box[1] * dp, box[2] * dp};
@@ -360,6 +358,7 @@ int main(int argc, char** argv) {
       scene::add_container(set_particles, {0, 0, 0}, {1.6, 0.675, 0.4}, dp, 3, true,
                            {false, false, false}, 1, s.rho0_kg_m3);
     }
+    if (skin >= 0.0) s.neighbour_skin = skin;
     const std::size_t n = set_particles.size();
     std::printf(
         "%s: %zu particles (%zu fluid), dp = %.4f m, kernel %s, h/dx = %.2f, "
