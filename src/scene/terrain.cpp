@@ -73,21 +73,28 @@ class Ground {
   }
 
   // The nearest point of the region above the ground from a particle of column (i, j) at
-  // elevation zp: below its own column's surface along the normal, or across to the cell of a
-  // nearby column whose ground lies below zp (a step on steep ground).
+  // elevation zp: below its own column's surface along the normal, or in the cell of a nearby
+  // column whose ground lies below zp (a step on steep ground: across to the cell's side) or
+  // more than half a spacing below the own surface continued along its slope (the foot of a
+  // step such as a channel's bank: up to the corner where the lower ground meets the step, as at
+  // a flume's corner, docs/terrain.md).
   WallPoint nearest(std::size_t i, std::size_t j, double zp, int reach) const {
     const Vec3& n = normal(i, j);
     WallPoint best{(z(i, j) - zp) * n[2], n};
     const double half = 0.5 * dx_;
     for_near(i, j, reach, [&](std::size_t p, std::size_t q) {
-      if (z(p, q) <= zp && (p != i || q != j)) {
-        const double ex = std::max(0.0, std::abs((double(p) - double(i)) * dx_) - half);
-        const double ey = std::max(0.0, std::abs((double(q) - double(j)) * dx_) - half);
-        const double d = std::hypot(ex, ey);
+      if (p == i && q == j) return;
+      const double ox = (double(p) - double(i)) * dx_, oy = (double(q) - double(j)) * dx_;
+      const double continued = z(i, j) - (n[0] * ox + n[1] * oy) / n[2];
+      if (z(p, q) <= zp || continued - z(p, q) > half) {
+        const double ex = std::max(0.0, std::abs(ox) - half);
+        const double ey = std::max(0.0, std::abs(oy) - half);
+        const double ez = std::max(0.0, z(p, q) - zp);
+        const double d = std::sqrt(ex * ex + ey * ey + ez * ez);
         if (d < best.depth_m && d > 0.0) {
           const double sx = p > i ? 1.0 : (p < i ? -1.0 : 0.0);
           const double sy = q > j ? 1.0 : (q < j ? -1.0 : 0.0);
-          best = {d, {sx * ex / d, sy * ey / d, 0.0}};
+          best = {d, {sx * ex / d, sy * ey / d, ez / d}};
         }
       }
     });
@@ -159,7 +166,9 @@ void add_walls(Layout& layout, const Ground& g, const site::TerrainScene& t, int
 }
 
 // The debris at rest at t = 0: every column in the area (scene frame) whose ground lies below
-// the level, filled with the lattice cells that lie wholly below it.
+// the level, filled with the lattice cells whose centres lie below it (so that the particles'
+// volume is the model's volume below the level to within half a cell per column, not biased
+// low).
 void add_pond(Layout& layout, const Ground& g, double level, const terrain::Window& area,
               double dx) {
   for (std::size_t j = 0; j < g.ny(); ++j)
@@ -167,7 +176,7 @@ void add_pond(Layout& layout, const Ground& g, double level, const terrain::Wind
       if (g.x(i) < area.x_min_m || g.x(i) > area.x_max_m || g.y(j) < area.y_min_m ||
           g.y(j) > area.y_max_m)
         continue;
-      const long n = static_cast<long>(std::floor((level - g.z(i, j)) / dx + 1e-9));
+      const long n = static_cast<long>(std::floor((level - g.z(i, j)) / dx + 0.5 + 1e-9));
       for (long k = 0; k < n; ++k) {
         layout.fluid.push_back({g.x(i), g.y(j), g.z(i, j) + (k + 0.5) * dx});
         layout.fluid_surface_z.push_back(level);

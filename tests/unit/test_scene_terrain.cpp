@@ -185,6 +185,73 @@ TEST(SceneTerrain, BedColumnsBesideAChannelsBanksKeepTheBedsNormal) {
   EXPECT_EQ(checked, 2u * 32u);  // the two bed columns beside the banks, 32 columns along x
 }
 
+TEST(SceneTerrain, ParticlesAtTheFootOfAStepPointAtItsCorner) {
+  ScratchDir dir;
+  // a level bed at z = 1 for y < 0.5 m and a bank 0.4 m higher beyond (map offsets)
+  auto bank = [](double, double y) { return y - kY0 < 0.5 ? 1.0 : 1.4; };
+  write_grid(dir / "ground.asc", 30, 20, 0.05, bank);
+  const double dx = 0.05;
+  const Built b = build(dir,
+                        window(0.1, 1.4, 0.1, 0.9) + "  pond_elevation_m: 1.1\n" +
+                            area("pond_area", 0.1, 1.4, 0.1, 0.5),
+                        "piers: []\n", dx);
+  const pierflow::sph::ParticleSet& p = b.scene.particles;
+  std::size_t below_bed = 0, beside_channel = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::boundary || p.x[i] < 3 * dx || p.x[i] > 1.3 - 3 * dx) continue;
+    const double ym = 0.1 + p.y[i];  // map y less kY0
+    if (std::abs(ym - 0.525) > 1e-6) continue;  // the bank's column next to the channel
+    if (p.z[i] < 1.0) {
+      // below the bed's level: at the channel's bottom edge (y = 0.5, z = 1), diagonally
+      const double ey = 0.025, ez = 1.0 - p.z[i], d = std::hypot(ey, ez);
+      EXPECT_NEAR(p.depth[i], d, 1e-9) << "at z = " << p.z[i];
+      EXPECT_NEAR(p.nx[i], 0.0, 1e-12);
+      EXPECT_NEAR(p.ny[i], -ey / d, 1e-9);
+      EXPECT_NEAR(p.nz[i], ez / d, 1e-9);
+      ++below_bed;
+    } else {
+      // the bank's face: across to the channel (the top particle is as near its own surface)
+      EXPECT_NEAR(p.depth[i], 0.025, 1e-9) << "at z = " << p.z[i];
+      if (p.z[i] < 1.4 - dx) {
+        EXPECT_NEAR(p.ny[i], -1.0, 1e-9) << "at z = " << p.z[i];
+      }
+      ++beside_channel;
+    }
+  }
+  // 20 columns along x: 8 face particles (1.375 .. 1.025 m) and, down to 2 layers below the
+  // bed, 2 below it
+  EXPECT_EQ(beside_channel, 20u * 8u);
+  EXPECT_EQ(below_bed, 20u * 2u);
+}
+
+TEST(SceneTerrain, APondHoldsTheModelsVolumeBelowItsLevel) {
+  ScratchDir dir;
+  // a release tank like the flume's: a channel 0.4 m wide falling at 0.152 between banks 0.6 m
+  // higher, ponded from x = 0.1 to 1.6 m up to 0.29 m deep at its lower end
+  auto tank = [](double x, double y) {
+    const double bed = 2.0 - 0.152 * (x - kX0), yy = y - kY0;
+    return yy > 0.4 && yy < 0.8 ? bed : bed + 0.6;
+  };
+  write_grid(dir / "ground.asc", 50, 30, 0.04, tank);
+  const double dx = 0.04, level = 2.0 - 0.152 * 1.6 + 0.29;
+  const Built b = build(dir,
+                        window(0.08, 1.92, 0.08, 1.12) + "  pond_elevation_m: " +
+                            std::to_string(level) + "\n" + area("pond_area", 0.09, 1.59, 0.41, 0.79),
+                        "piers: []\n", dx);
+  // the model's volume below the level over the ponded columns, centred on the grid's cells
+  // (x = 0.10 .. 1.58 m, y = 0.42 .. 0.78 m)
+  double model = 0.0;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 38; ++i)
+      model += std::max(0.0, level - tank(kX0 + 0.1 + i * dx, kY0 + 0.42 + j * dx)) * dx * dx;
+  std::size_t fluid = 0;
+  for (std::size_t i = 0; i < b.scene.particles.size(); ++i)
+    fluid += b.scene.particles.kind[i] == Kind::fluid;
+  // cells wholly below the level would fall short by half a cell per column (14 % here)
+  EXPECT_NEAR(fluid * dx * dx * dx, model, 0.02 * model) << fluid << " particles";
+  EXPECT_GT(fluid, 1000u);
+}
+
 TEST(SceneTerrain, APondFillsTheGroundBelowItsLevelAndWallsStandOnTheListedSidesOnly) {
   ScratchDir dir;
   // a bowl: z = r^2 / 4 around (1.5, 1.0)
@@ -202,7 +269,8 @@ TEST(SceneTerrain, APondFillsTheGroundBelowItsLevelAndWallsStandOnTheListedSides
   for (double y = 0.5 * dx; y < 1.8; y += dx)
     for (double x = 0.5 * dx; x < 2.8; x += dx) {
       const double zs = bowl(kX0 + 0.1 + x, kY0 + 0.1 + y);
-      if (level > zs) expected += static_cast<std::size_t>(std::floor((level - zs) / dx + 1e-9));
+      if (level > zs)
+        expected += static_cast<std::size_t>(std::floor((level - zs) / dx + 0.5 + 1e-9));
     }
   bool north = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
