@@ -199,7 +199,7 @@ TEST(SceneTerrain, ParticlesAtTheFootOfAStepPointAtItsCorner) {
   std::size_t below_bed = 0, beside_channel = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::boundary || p.x[i] < 3 * dx || p.x[i] > 1.3 - 3 * dx) continue;
-    const double ym = 0.1 + p.y[i];  // map y less kY0
+    const double ym = 0.1 + p.y[i];             // map y less kY0
     if (std::abs(ym - 0.525) > 1e-6) continue;  // the bank's column next to the channel
     if (p.z[i] < 1.0) {
       // below the bed's level: at the channel's bottom edge (y = 0.5, z = 1), diagonally
@@ -234,10 +234,11 @@ TEST(SceneTerrain, APondHoldsTheModelsVolumeBelowItsLevel) {
   };
   write_grid(dir / "ground.asc", 50, 30, 0.04, tank);
   const double dx = 0.04, level = 2.0 - 0.152 * 1.6 + 0.29;
-  const Built b = build(dir,
-                        window(0.08, 1.92, 0.08, 1.12) + "  pond_elevation_m: " +
-                            std::to_string(level) + "\n" + area("pond_area", 0.09, 1.59, 0.41, 0.79),
-                        "piers: []\n", dx);
+  const Built b =
+      build(dir,
+            window(0.08, 1.92, 0.08, 1.12) + "  pond_elevation_m: " + std::to_string(level) + "\n" +
+                area("pond_area", 0.09, 1.59, 0.41, 0.79),
+            "piers: []\n", dx);
   // the model's volume below the level over the ponded columns, centred on the grid's cells
   // (x = 0.10 .. 1.58 m, y = 0.42 .. 0.78 m)
   double model = 0.0;
