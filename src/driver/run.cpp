@@ -22,6 +22,7 @@
 #include "pierflow/rundir/run_dir.hpp"
 #include "pierflow/rundir/run_dir_lock.hpp"
 #include "pierflow/site/resolution.hpp"
+#include "pierflow/site/site_error.hpp"
 
 namespace pierflow::driver {
 
@@ -228,6 +229,11 @@ PreparedRun prepare(const RunRequest& request, site::AbsentPiers absent,
     }
     run.scene = scene::build_scene(run.site, run.material, options);
     if (progress) progress->end();
+  } catch (const site::KeyError& e) {
+    if (progress) progress->abandon();
+    const site::KeyPosition at = run.site.key_positions.find(e.path());
+    throw site::SiteError(
+        {{request.site_file.string(), at.line, at.column, e.path(), e.message()}});
   } catch (const std::invalid_argument& e) {
     if (progress) progress->abandon();
     throw InputError(fmt::format("{}: {}", request.site_file.string(), e.what()));

@@ -5,7 +5,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "builders.hpp"
+#include "pierflow/site/site_error.hpp"
 
 namespace pierflow::scene::detail {
 namespace {
@@ -55,7 +58,8 @@ Release fill_release(const site::FlumeScene& flume, const Frame& bed, double s_u
         }
     }
     if (candidates.empty()) {
-      throw std::invalid_argument("the release tank holds no particle at this spacing");
+      throw site::KeyError("scene.release_volume_m3",
+                           fmt::format("the release tank holds no particle at dx = {:g} m", dx));
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -10,6 +10,7 @@
 
 #include "builders.hpp"
 #include "pierflow/scene/pier.hpp"
+#include "pierflow/site/site_error.hpp"
 
 namespace pierflow::scene::detail {
 namespace {
@@ -213,18 +214,19 @@ sph::InletSettings inflow_section(const site::Inflow& in, const Ground& g,
   };
   const double ahead = mean_ground(1.0), behind = mean_ground(-1.0);
   if (!(std::isfinite(ahead) && std::isfinite(behind))) {
-    throw std::invalid_argument(fmt::format(
-        "scene.inflow: the buffer behind the section ({} particle layers, {:.3g} m) or the "
-        "ground ahead of it leaves the window; move the section at least {:.3g} m inside",
-        s.buffer_layers, probe, probe));
+    throw site::KeyError(
+        "scene.inflow",
+        fmt::format("the buffer behind the section ({} particle layers, {:.3g} m) or the ground "
+                    "ahead of it leaves the window; move the section at least {:.3g} m inside",
+                    s.buffer_layers, probe, probe));
   }
   if (ahead > behind) d = {-d[0], -d[1]};
   d = {d[0] + 0.0, d[1] + 0.0};  // no negative zero in what the reports print
   const double rise = std::abs(ahead - behind) / (2.0 * probe);  // bed slope along d
   if (rise * 2.0 * probe < 0.1 * dx) {
-    throw std::invalid_argument(
-        "scene.inflow: the ground is level across the section, so it does not tell which way "
-        "the debris flows; place the section where the channel falls");
+    throw site::KeyError("scene.inflow",
+                         "the ground is level across the section, so it does not tell which way "
+                         "the debris flows; place the section where the channel falls");
   }
   // the bed of the section's columns at the section
   double lowest = kInf;
@@ -262,12 +264,13 @@ sph::InletSettings inflow_section(const site::Inflow& in, const Ground& g,
   points.resize(std::max<std::size_t>(needed, 1));
   const double top = points.back()[1] + 0.5 * dx;
   if (top > banks) {
-    throw std::invalid_argument(fmt::format(
-        "scene.inflow: the peak discharge {:g} m^3/s at max_velocity_m_s = {:g} m/s needs a "
-        "flow {:.3g} m deep at the section, whose surface (z = {:.4g} m) would overtop the "
-        "section's ends (ground z = {:.4g} and {:.4g} m); extend the section bank to bank or "
-        "raise max_velocity_m_s",
-        peak, in.max_velocity_m_s, top - lowest, top, bed.front(), bed.back()));
+    throw site::KeyError(
+        "scene.inflow",
+        fmt::format("the peak discharge {:g} m^3/s at max_velocity_m_s = {:g} m/s needs a flow "
+                    "{:.3g} m deep at the section, whose surface (z = {:.4g} m) would overtop "
+                    "the section's ends (ground z = {:.4g} and {:.4g} m); extend the section "
+                    "bank to bank or raise max_velocity_m_s",
+                    peak, in.max_velocity_m_s, top - lowest, top, bed.front(), bed.back()));
   }
   top_z = top;
   depth = top - lowest;
@@ -289,7 +292,8 @@ TerrainLayout terrain_layout(const site::TerrainScene& t, const std::vector<site
   const terrain::Window cells{t.window.x_min_m + 0.5 * dx, t.window.x_max_m - 0.5 * dx,
                               t.window.y_min_m + 0.5 * dx, t.window.y_max_m - 0.5 * dx};
   if (!(cells.x_max_m > cells.x_min_m && cells.y_max_m > cells.y_min_m)) {
-    throw std::invalid_argument("scene.window: narrower than two particle spacings");
+    throw site::KeyError("scene.window",
+                         fmt::format("narrower than two particle spacings ({:g} m)", 2.0 * dx));
   }
   const terrain::Surface surface = terrain::resample(*t.raster, cells, dx);
   const Ground g(surface, dx, nl);
@@ -312,6 +316,13 @@ TerrainLayout terrain_layout(const site::TerrainScene& t, const std::vector<site
     const terrain::Window local{a.x_min_m - out.map_origin_m[0], a.x_max_m - out.map_origin_m[0],
                                 a.y_min_m - out.map_origin_m[1], a.y_max_m - out.map_origin_m[1]};
     add_pond(layout, g, *t.pond_elevation_m, local, dx);
+    if (layout.fluid.empty() && !t.inflow) {
+      throw site::KeyError(
+          "scene.pond_elevation_m",
+          fmt::format("the level {:g} m stands less than half a particle spacing ({:g} m) above "
+                      "the ground everywhere in the pond's area: no debris stands in it",
+                      *t.pond_elevation_m, 0.5 * dx));
+    }
     source_top = std::max(source_top, *t.pond_elevation_m);
     layout.release_surface_z_m = *t.pond_elevation_m;
   }

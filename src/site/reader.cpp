@@ -94,6 +94,14 @@ bool Diagnostics::clean(std::string_view path) const {
   });
 }
 
+KeyPositions Diagnostics::positions() const {
+  KeyPositions out;
+  for (const auto& [path, mark] : marks_) {
+    if (mark.line >= 0) out.add(path, {mark.line + 1, mark.column + 1});
+  }
+  return out;
+}
+
 YAML::Mark Diagnostics::mark_of(std::string path) const {
   while (!path.empty()) {
     if (const auto it = marks_.find(path); it != marks_.end()) return it->second;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pierflow/site/keys.hpp"
+#include "pierflow/site/site.hpp"
 #include "pierflow/site/site_error.hpp"
 
 namespace pierflow::site::detail {
@@ -31,6 +32,8 @@ class Diagnostics {
   bool has_mark(std::string_view path) const { return marks_.find(path) != marks_.end(); }
   // Position of the value read at `path`, else of the nearest enclosing key that was read.
   YAML::Mark mark_of(std::string path) const;
+  // Every position remembered, 1-based.
+  KeyPositions positions() const;
 
  private:
   std::string file_;

@@ -83,6 +83,20 @@ std::string to_string(const Diagnostic& d) {
 SiteError::SiteError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(join_lines(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
+KeyError::KeyError(std::string path, std::string message)
+    : std::invalid_argument(path + ": " + message),
+      path_(std::move(path)),
+      message_(std::move(message)) {}
+
+KeyPosition KeyPositions::find(std::string path) const {
+  while (!path.empty()) {
+    if (const auto it = positions_.find(path); it != positions_.end()) return it->second;
+    const std::size_t cut = path.find_last_of(".[");
+    path.resize(cut == std::string::npos ? 0 : cut);
+  }
+  return {};
+}
+
 double gate_floor_elevation_m(const FlumeScene& flume) {
   return flume.trough_length_m * tan_deg(flume.trough_slope_deg);
 }
@@ -189,8 +203,9 @@ Site parse_site(std::string_view yaml_text, std::string_view file_name, AbsentPi
   }
   const detail::ModelLookup lookup{std::filesystem::path(file_name).parent_path(),
                                    elevation_model_dir};
-  const Site site = detail::read_site(root, diagnostics, absent, lookup);
+  Site site = detail::read_site(root, diagnostics, absent, lookup);
   if (!diagnostics.empty()) throw SiteError(diagnostics.take());
+  site.key_positions = diagnostics.positions();
   return site;
 }
 

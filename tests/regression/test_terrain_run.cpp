@@ -42,7 +42,8 @@ void write_model(const fs::path& file) {
   });
 }
 
-std::string site_text() {
+std::string site_text(const std::string& hydrograph =
+                          "{peak_discharge_m3_s: 0.03, volume_m3: 0.045, time_to_peak_s: 0.5}") {
   auto at = [](double x, double y) {
     return "x_m: " + std::to_string(kX0 + x) + ", y_m: " + std::to_string(kY0 + y);
   };
@@ -53,8 +54,7 @@ std::string site_text() {
          "  elevation_model: channel.asc\n" +
          test::area_keys("window", kX0 + 0.05, kX0 + 2.95, kY0 + 0.05, kY0 + 1.15) +
          "  walls: [north, south]\n" +
-         test::inflow_keys(kX0 + 0.4, kY0 + 0.1, kX0 + 0.4, kY0 + 1.1, 1.0,
-                           "{peak_discharge_m3_s: 0.03, volume_m3: 0.045, time_to_peak_s: 0.5}") +
+         test::inflow_keys(kX0 + 0.4, kY0 + 0.1, kX0 + 0.4, kY0 + 1.1, 1.0, hydrograph) +
          "piers:\n  - {diameter_m: 0.16, height_m: 0.5, " + at(1.8, 0.6) +
          "}\n"
          "simulation: {dx_m: 0.04, duration_s: 2.4, output_interval_s: 0.3}\n";
@@ -146,6 +146,26 @@ TEST(TerrainRun, BadTerrainInputIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(WEXITSTATUS(status), 2);
   const std::string err = report::read_file(scratch / "stderr.txt");
   EXPECT_NE(err.find("site.yaml:5:20: scene.elevation_model: cannot use the elevation model"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(scratch / "out"));
+}
+
+TEST(TerrainRun, AnInflowTheSceneCannotCarryIsRefusedAtItsKey) {
+  report::test::ScratchDir scratch;
+  write_model(scratch / "channel.asc");
+  // 3 m^3/s at 1 m/s would need a flow 5 m deep in a channel 0.4 m deep
+  std::ofstream(scratch / "site.yaml")
+      << site_text("{peak_discharge_m3_s: 3, volume_m3: 30, time_to_peak_s: 5}");
+  const std::string command = "cd '" + scratch.path().string() + "' && '" + PIERFLOW_BINARY +
+                              "' run site.yaml --out out > stdout.txt 2> stderr.txt";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = report::read_file(scratch / "stderr.txt");
+  // the scene finds it, and names the `inflow` key's line and column as the loader would
+  EXPECT_NE(err.find("site.yaml:8:3: scene.inflow: the peak discharge 3 m^3/s at "
+                     "max_velocity_m_s = 1 m/s needs a flow"),
             std::string::npos)
       << err;
   EXPECT_FALSE(fs::exists(scratch / "out"));

@@ -6,6 +6,7 @@
 // (docs/scenes.md, the flume) and Pier{} its pier.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -206,6 +207,21 @@ struct Simulation {
   std::optional<double> artificial_viscosity_alpha;
 };
 
+// Where the keys read from a site file stand in it (1-based line and column), for a stage
+// after reading that finds a value it cannot use (KeyError, site_error.hpp).
+struct KeyPosition {
+  int line = 0, column = 0;  // 0: unknown
+};
+class KeyPositions {
+ public:
+  void add(std::string path, KeyPosition at) { positions_[std::move(path)] = at; }
+  // The key's position, else its nearest enclosing key's ("scene" for "scene.inflow.x1_m").
+  KeyPosition find(std::string path) const;
+
+ private:
+  std::map<std::string, KeyPosition, std::less<>> positions_;
+};
+
 struct Site {
   std::string name;
   std::string notes;
@@ -215,6 +231,7 @@ struct Site {
   Bridge bridge;
   Design design;
   Simulation simulation;
+  KeyPositions key_positions;
 
   SceneType scene_type() const { return static_cast<SceneType>(scene.index()); }
 };

@@ -27,4 +27,17 @@ class SiteError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+// A value of the site file that a stage after reading (the scene's) cannot use, named by its
+// key path ("scene.inflow"); what() is "path: message". The driver reports it as a SiteError at
+// the key's position in the file (Site::key_positions).
+class KeyError : public std::invalid_argument {
+ public:
+  KeyError(std::string path, std::string message);
+  const std::string& path() const noexcept { return path_; }
+  const std::string& message() const noexcept { return message_; }
+
+ private:
+  std::string path_, message_;
+};
+
 }  // namespace pierflow::site
