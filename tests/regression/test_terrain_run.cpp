@@ -135,38 +135,36 @@ TEST(TerrainRun, BalancesItsMassKeepsItsModelAndResumesToTheSameResult) {
 
 // Bad terrain input stops the program before anything is written: exit code 2, the file, line
 // and key named, no run directory.
-TEST(TerrainRun, BadTerrainInputIsRefusedAndNothingIsWritten) {
-  report::test::ScratchDir scratch;
-  std::ofstream(scratch / "channel.asc") << "not a raster\n";
-  std::ofstream(scratch / "site.yaml") << site_text();
-  const std::string command = "cd '" + scratch.path().string() + "' && '" + PIERFLOW_BINARY +
+// `pierflow run site.yaml --out out` in `dir` is refused: exit code 2, `diagnostic` on the error
+// stream, no run directory.
+void expect_refused(const fs::path& dir, const std::string& diagnostic) {
+  const std::string command = "cd '" + dir.string() + "' && '" + PIERFLOW_BINARY +
                               "' run site.yaml --out out > stdout.txt 2> stderr.txt";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  const std::string err = report::read_file(scratch / "stderr.txt");
-  EXPECT_NE(err.find("site.yaml:5:20: scene.elevation_model: cannot use the elevation model"),
-            std::string::npos)
-      << err;
-  EXPECT_FALSE(fs::exists(scratch / "out"));
+  const std::string err = report::read_file(dir / "stderr.txt");
+  EXPECT_NE(err.find(diagnostic), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST(TerrainRun, BadTerrainInputIsRefusedAndNothingIsWritten) {
+  report::test::ScratchDir scratch;
+  std::ofstream(scratch / "channel.asc") << "not a raster\n";
+  std::ofstream(scratch / "site.yaml") << site_text();
+  expect_refused(scratch.path(),
+                 "site.yaml:5:20: scene.elevation_model: cannot use the elevation model");
+}
+
+// An inflow the scene finds it cannot carry is named at the `inflow` key's line and column, as
+// the loader names a key.
 TEST(TerrainRun, AnInflowTheSceneCannotCarryIsRefusedAtItsKey) {
   report::test::ScratchDir scratch;
   write_model(scratch / "channel.asc");
   // 3 m^3/s at 1 m/s would need a flow 5 m deep in a channel 0.4 m deep
   std::ofstream(scratch / "site.yaml")
       << site_text("{peak_discharge_m3_s: 3, volume_m3: 30, time_to_peak_s: 5}");
-  const std::string command = "cd '" + scratch.path().string() + "' && '" + PIERFLOW_BINARY +
-                              "' run site.yaml --out out > stdout.txt 2> stderr.txt";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  const std::string err = report::read_file(scratch / "stderr.txt");
-  // the scene finds it, and names the `inflow` key's line and column as the loader would
-  EXPECT_NE(err.find("site.yaml:8:3: scene.inflow: the peak discharge 3 m^3/s at "
-                     "max_velocity_m_s = 1 m/s needs a flow"),
-            std::string::npos)
-      << err;
-  EXPECT_FALSE(fs::exists(scratch / "out"));
+  expect_refused(scratch.path(),
+                 "site.yaml:8:3: scene.inflow: the peak discharge 3 m^3/s at max_velocity_m_s = "
+                 "1 m/s needs a flow");
 }

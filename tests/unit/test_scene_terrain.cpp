@@ -51,6 +51,14 @@ Built build(const ScratchDir& dir, const std::string& scene_keys, const std::str
   return b;
 }
 
+// The scene without piers over a model of nx x ny cells of the particle spacing dx.
+Built build_on_cells(const ScratchDir& dir, int nx, int ny, double dx,
+                     const std::function<double(double, double)>& ground,
+                     const std::string& scene_keys) {
+  write_grid(dir / "ground.asc", nx, ny, dx, ground);
+  return build(dir, scene_keys, "piers: []\n", dx);
+}
+
 // The window, or another area key, from offsets to the grids' corner.
 std::string area(std::string_view key, double x0, double x1, double y0, double y1) {
   return pierflow::test::area_keys(key, kX0 + x0, kX0 + x1, kY0 + y0, kY0 + y1);
@@ -64,6 +72,14 @@ std::string inflow_across(double x, double y1, double y2, double max_velocity,
                           std::string_view hydrograph) {
   return pierflow::test::inflow_keys(kX0 + x, kY0 + y1, kX0 + x, kY0 + y2, max_velocity,
                                      hydrograph);
+}
+
+// A channel between y0 and y1 (offsets from the grids' corner) whose bed falls east from z0 at
+// `slope`, cut `bank` m into the ground beside it.
+double sloped_channel(double x, double y, double z0, double slope, double y0, double y1,
+                      double bank) {
+  const double bed = z0 - slope * (x - kX0), yy = y - kY0;
+  return yy > y0 && yy < y1 ? bed : bed + bank;
 }
 
 // A slope of 0.3 falling east, a cliff 0.35 m high at x = 1.0 m, a flat floor beyond.
@@ -156,16 +172,11 @@ TEST(SceneTerrain, GroundNormalsAndDepthsFollowAPlaneAndTheFrameStartsAtTheWindo
 // no-slip wall of the bed act on the fluid above them as if it stood beside it.
 TEST(SceneTerrain, BedColumnsBesideAChannelsBanksKeepTheBedsNormal) {
   ScratchDir dir;
-  auto channel = [](double x, double y) {
-    const double bed = 5.0 - 0.15 * (x - kX0), yy = y - kY0;
-    return yy > 0.5 && yy < 1.0 ? bed : bed + 0.4;
-  };
-  write_grid(dir / "ground.asc", 40, 30, 0.05, channel);
+  auto channel = [](double x, double y) { return sloped_channel(x, y, 5.0, 0.15, 0.5, 1.0, 0.4); };
   const double dx = 0.05;
-  const Built b = build(dir,
-                        window(0.1, 1.9, 0.1, 1.4) + "  pond_elevation_m: 4.9\n" +
-                            area("pond_area", 0.1, 1.9, 0.5, 1.0),
-                        "piers: []\n", dx);
+  const Built b = build_on_cells(dir, 40, 30, dx, channel,
+                                 window(0.1, 1.9, 0.1, 1.4) + "  pond_elevation_m: 4.9\n" +
+                                     area("pond_area", 0.1, 1.9, 0.5, 1.0));
   const double norm = std::sqrt(1.0 + 0.15 * 0.15);
   const pierflow::sph::ParticleSet& p = b.scene.particles;
   std::size_t checked = 0;
@@ -189,12 +200,10 @@ TEST(SceneTerrain, ParticlesAtTheFootOfAStepPointAtItsCorner) {
   ScratchDir dir;
   // a level bed at z = 1 for y < 0.5 m and a bank 0.4 m higher beyond (map offsets)
   auto bank = [](double, double y) { return y - kY0 < 0.5 ? 1.0 : 1.4; };
-  write_grid(dir / "ground.asc", 30, 20, 0.05, bank);
   const double dx = 0.05;
-  const Built b = build(dir,
-                        window(0.1, 1.4, 0.1, 0.9) + "  pond_elevation_m: 1.1\n" +
-                            area("pond_area", 0.1, 1.4, 0.1, 0.5),
-                        "piers: []\n", dx);
+  const Built b = build_on_cells(dir, 30, 20, dx, bank,
+                                 window(0.1, 1.4, 0.1, 0.9) + "  pond_elevation_m: 1.1\n" +
+                                     area("pond_area", 0.1, 1.4, 0.1, 0.5));
   const pierflow::sph::ParticleSet& p = b.scene.particles;
   std::size_t below_bed = 0, beside_channel = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -228,17 +237,12 @@ TEST(SceneTerrain, APondHoldsTheModelsVolumeBelowItsLevel) {
   ScratchDir dir;
   // a release tank like the flume's: a channel 0.4 m wide falling at 0.152 between banks 0.6 m
   // higher, ponded from x = 0.1 to 1.6 m up to 0.29 m deep at its lower end
-  auto tank = [](double x, double y) {
-    const double bed = 2.0 - 0.152 * (x - kX0), yy = y - kY0;
-    return yy > 0.4 && yy < 0.8 ? bed : bed + 0.6;
-  };
-  write_grid(dir / "ground.asc", 50, 30, 0.04, tank);
+  auto tank = [](double x, double y) { return sloped_channel(x, y, 2.0, 0.152, 0.4, 0.8, 0.6); };
   const double dx = 0.04, level = 2.0 - 0.152 * 1.6 + 0.29;
-  const Built b =
-      build(dir,
-            window(0.08, 1.92, 0.08, 1.12) + "  pond_elevation_m: " + std::to_string(level) + "\n" +
-                area("pond_area", 0.09, 1.59, 0.41, 0.79),
-            "piers: []\n", dx);
+  const Built b = build_on_cells(dir, 50, 30, dx, tank,
+                                 window(0.08, 1.92, 0.08, 1.12) +
+                                     "  pond_elevation_m: " + std::to_string(level) + "\n" +
+                                     area("pond_area", 0.09, 1.59, 0.41, 0.79));
   // the model's volume below the level over the ponded columns, centred on the grid's cells
   // (x = 0.10 .. 1.58 m, y = 0.42 .. 0.78 m)
   double model = 0.0;
