@@ -1,5 +1,7 @@
-# Validation tier: long whole-pipeline runs against the study's flume (label `validation`, not
-# part of the default suite; `cmake --build build --target tests_validation`, then
-# `ctest --test-dir build -L validation`).
+# Validation tier: long runs against the study's flume and the comparisons the present solver
+# does not yet pass (label `validation`, not part of the default suite; docs/validation.md;
+# `cmake --build build --target tests_validation`, then `ctest --test-dir build -L validation`).
 pierflow_add_test(NAME test_terrain_flume LABEL validation SOURCES test_terrain_flume.cpp
                   LIBS pierflow_driver TIMEOUT 1800)
+pierflow_add_test(NAME test_thin_layer LABEL validation SOURCES test_thin_layer.cpp
+                  LIBS pierflow_sph pierflow_scene)

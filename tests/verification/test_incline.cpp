@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "harness.hpp"
-#include "pierflow/scene/lattice.hpp"
+#include "incline_layer.hpp"
 
 using namespace pierflow;
 
@@ -16,32 +16,12 @@ namespace {
 constexpr double kRho = 1000.0, kEta = 1.0, kDepth = 0.016, kG = 9.81;
 const double kTheta = 10.0 * std::numbers::pi / 180.0;
 
-struct Layer {
-  sph::SolverSettings settings;
-  sph::ParticleSet particles;
-};
+using Layer = verification::InclineLayer;
 
 // Layer of depth `depth` (m) and density rho on a 3-layer floor, gravity tilted by theta about y.
 Layer make_layer(int layers, double c0, double depth = kDepth, double rho = kRho,
                  double theta = kTheta) {
-  Layer L;
-  const double dx = depth / layers, side = 8 * dx;
-  sph::SolverSettings& s = L.settings;
-  s.dx_m = dx;
-  s.rho0_kg_m3 = rho;
-  s.eta_b_Pa_s = kEta;
-  s.c0_m_s = c0;
-  s.gravity_m_s2 = {kG * std::sin(theta), 0.0, -kG * std::cos(theta)};
-  s.domain.lo = {0.0, 0.0, -4 * dx};
-  s.domain.hi = {side, side, depth + 6 * dx};
-  s.domain.periodic = {true, true, false};
-  const double g_normal = kG * std::cos(theta);
-  scene::add_fluid_box(L.particles, {0, 0, 0}, {side, side, depth}, dx, [&](double z) {
-    return scene::hydrostatic_density(rho, c0, g_normal, depth, z);
-  });
-  scene::add_container(L.particles, {0, 0, 0}, {side, side, depth}, dx, 3, true, s.domain.periodic,
-                       1, rho);
-  return L;
+  return verification::make_incline_layer(layers, c0, depth, rho, theta, kEta, kG);
 }
 
 // Mean along-slope velocity of the top fluid layer (m/s).
