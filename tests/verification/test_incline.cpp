@@ -8,6 +8,7 @@
 
 #include "harness.hpp"
 #include "incline_layer.hpp"
+#include "thin_layer.hpp"
 
 using namespace pierflow;
 
@@ -167,4 +168,16 @@ TEST(Incline, AboveYieldPlugVelocityWithTheImplicitStep) {
   EXPECT_LT(std::abs(plug_velocity_error(1e3 * kEta, sph::ViscousScheme::backward_euler,
                                          "implicit step, above yield")),
             0.05);
+}
+
+TEST(Incline, ThinFrictionalLayersInsideTheirYieldAngleStay) {
+  // Case 4's material on the flume's slope with a friction 5 % above it (mu = 0.16 against
+  // tan(8.65 deg) = 0.152), one to ten particles thick: held, every layer's mean velocity stays
+  // below 1e-3 m/s over 1 s (without friction they reach 1.1 to 1.4 m/s). The other side of the
+  // validation tier's ThinLayer test, which asks the same layers to slide at mu = 0.1048.
+  for (int layers : {1, 2, 3, 10}) {
+    const double u = verification::thin_layer::layer_mean_velocity(layers, 1.0, 0.16);
+    std::printf("held thin layer of %2d particles: mean velocity %.2e m/s at 1 s\n", layers, u);
+    EXPECT_LT(std::abs(u), 1e-3) << layers << " particles";
+  }
 }
