@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "key_path.hpp"
+
 namespace pierflow::site::detail {
 namespace {
 
@@ -103,12 +105,8 @@ KeyPositions Diagnostics::positions() const {
 }
 
 YAML::Mark Diagnostics::mark_of(std::string path) const {
-  while (!path.empty()) {
-    if (const auto it = marks_.find(path); it != marks_.end()) return it->second;
-    const std::size_t cut = path.find_last_of(".[");
-    path.resize(cut == std::string::npos ? 0 : cut);
-  }
-  return YAML::Mark();
+  const YAML::Mark* mark = find_enclosing(marks_, std::move(path));
+  return mark ? *mark : YAML::Mark();
 }
 
 MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& map, std::string section,

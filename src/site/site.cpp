@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "key_path.hpp"
 #include "pierflow/site/site_error.hpp"
 #include "reader.hpp"
 #include "sections.hpp"
@@ -89,12 +90,8 @@ KeyError::KeyError(std::string path, std::string message)
       message_(std::move(message)) {}
 
 KeyPosition KeyPositions::find(std::string path) const {
-  while (!path.empty()) {
-    if (const auto it = positions_.find(path); it != positions_.end()) return it->second;
-    const std::size_t cut = path.find_last_of(".[");
-    path.resize(cut == std::string::npos ? 0 : cut);
-  }
-  return {};
+  const KeyPosition* at = detail::find_enclosing(positions_, std::move(path));
+  return at ? *at : KeyPosition{};
 }
 
 double gate_floor_elevation_m(const FlumeScene& flume) {
