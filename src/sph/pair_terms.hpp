@@ -18,13 +18,33 @@
 
 namespace pierflow::sph {
 
+// The sum of Morris wall weights (PairLaw::contact) of a fluid particle half a spacing above a
+// flat wall of boundary particles on the lattice of spacing dx, at depths (k + 1/2) dx below the
+// surface and of volume dx^3, eps2 as the pair law's (1/m^2): the wall contact of a particle
+// resting on the bed, that a particle's own sum is measured against (eq. 6b).
+template <class Shape>
+double flat_wall_weight(const Kernel<Shape>& K, double dx, double eps2) {
+  const int reach = static_cast<int>(K.support / dx) + 1;
+  double sum = 0.0;
+  for (int k = 0; (k + 0.5) * dx < K.support; ++k) {
+    const double dz = (k + 1.0) * dx, beta = no_slip_factor(0.5 * dx, (k + 0.5) * dx);
+    for (int a = -reach; a <= reach; ++a)
+      for (int b = -reach; b <= reach; ++b) {
+        const double r2 = (a * a + b * b) * dx * dx + dz * dz;
+        if (r2 >= K.support2) continue;
+        sum -= dx * dx * dx * K.grad_factor(std::sqrt(r2)) * beta * r2 / (r2 + eps2);
+      }
+  }
+  return sum;
+}
+
 // The acceleration of fluid particle i due to particle j (eqs. 15, 17, 19 and the optional
 // terms): one law shared by the momentum pass and the boundary probes (eq. 22), so that the
 // pier force is exactly what the fluid feels.
 template <class Shape, class EffectsT>
 struct PairLaw {
   PairLaw(const ParticleStore& P, const SolverSettings& st, const Kernel<Shape>& K,
-          const float* repels)
+          const float* repels, const double* eta_wall)
       : K(K),
         vx(P.vx.data()),
         vy(P.vy.data()),
@@ -38,6 +58,7 @@ struct PairLaw {
         nz(P.nz.data()),
         depth(P.depth.data()),
         repels(repels),
+        eta_wall(eta_wall),
         m(P.mass),
         alpha(st.artificial_viscosity_alpha),
         c0(st.c0_m_s),
@@ -48,10 +69,11 @@ struct PairLaw {
 
   // The fields of fluid particle i the pair law reads, loaded once for all its pairs.
   struct Own {
-    double vx, vy, vz, p_rho2, rho, eta, vol;
+    double vx, vy, vz, p_rho2, rho, eta, eta_wall, vol;
   };
   Own own(std::uint32_t i) const {
-    return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], EffectsT::strain_rate ? eta[i] : eta_b, vol[i]};
+    const double e = EffectsT::strain_rate ? eta[i] : eta_b;
+    return {vx[i], vy[i], vz[i], p_rho2[i], rho[i], e, EffectsT::yield ? eta_wall[i] : e, vol[i]};
   }
 
   // No-slip factor (laws.hpp) of fluid particle i and boundary particle j, x_ij = (dx, dy, dz).
@@ -77,11 +99,13 @@ struct PairLaw {
     // div(2 eta e_dot) / rho by the Morris et al. (1997) pair operator with twice the pair
     // viscosity, 2 eta_b or, where it varies, twice the harmonic mean 4 eta_i eta_j /
     // (eta_i + eta_j) (Cleary & Monaghan 1999; a wall pair takes the fluid's) and, for
-    // walls, the no-slip factor: dissipative for every pair (docs/theory.md §2).
+    // walls, the no-slip factor: dissipative for every pair (docs/theory.md §2). With a yield
+    // stress a wall pair takes the fluid's wall viscosity, the friction law of its contact with
+    // the walls (eq. 6b, strain_rate_pass.hpp).
     double eta_sum = 2.0 * eta_b;
     if constexpr (EffectsT::strain_rate) {
       if constexpr (Wall) {
-        eta_sum = 2.0 * o.eta;
+        eta_sum = 2.0 * o.eta_wall;
       } else {
         // (0 where both are 0: an eddy viscosity alone at rest)
         eta_sum =
@@ -91,6 +115,27 @@ struct PairLaw {
     double kv = mf * eta_sum * r2 / (o.rho * rho[j] * (r2 + eps2));
     if constexpr (Wall) kv *= wall_factor(j, dx, dy, dz);
     return kv;
+  }
+
+  // The wall contact of fluid particle i (velocity v_i, p_i / rho_i^2 = p_rho2_i) and boundary
+  // particle j (x_ij = (dx, dy, dz), r2, grad_i W_ij = f x_ij), for the friction law at the
+  // walls (eq. 6b, laws.hpp): the pair's Morris weight s = -V_j f beta r^2 / (r^2 + eps^2)
+  // (1/m^2), of which the wall pair's viscous acceleration is -2 eta s v_i / rho_i; n, the
+  // component along j's wall normal of the acceleration of i due to j's pressure and repulsion
+  // (m/s^2, > 0 pushing i off the wall); d, the distance of i from j's wall surface (m); and u,
+  // the speed of i along that surface (m/s).
+  struct Contact {
+    double s, n, d, u;
+  };
+  Contact contact(const double v_i[3], double p_rho2_i, std::uint32_t j, double f, double dx,
+                  double dy, double dz, double r2) const {
+    const double normal = dx * nx[j] + dy * ny[j] + dz * nz[j];
+    const double s = -vol[j] * f * no_slip_factor(normal - depth[j], depth[j]) * r2 / (r2 + eps2);
+    double kx = -m * f * (p_rho2_i + p_rho2[j]);
+    if constexpr (EffectsT::repulsion) kx += repulsion_term(j, std::sqrt(r2));
+    const double vn = v_i[0] * nx[j] + v_i[1] * ny[j] + v_i[2] * nz[j];
+    const double v2 = v_i[0] * v_i[0] + v_i[1] * v_i[1] + v_i[2] * v_i[2];
+    return {s, kx * normal, normal - depth[j], std::sqrt(std::max(v2 - vn * vn, 0.0))};
   }
 
   // The boundary repulsion of boundary particle j (eq. 19, laws.hpp) at distance rij: its
@@ -157,7 +202,8 @@ struct PairLaw {
   // Kept by value, with the fields as plain pointers: a pass's own buffers cannot alias them.
   const Kernel<Shape> K;
   const double *vx, *vy, *vz, *rho, *vol, *p_rho2, *eta, *nx, *ny, *nz, *depth;
-  const float* repels;  // 1 for a boundary particle of a repulsive group, else 0
+  const float* repels;     // 1 for a boundary particle of a repulsive group, else 0
+  const double* eta_wall;  // with a yield stress, the fluid's wall viscosity (eq. 6b), Pa s
   double m, alpha, c0, eta_b, d_r, l0, eps2;
 };
 

@@ -326,7 +326,8 @@ std::size_t Solver::memory_bytes() const {
   const Impl& im = *impl_;
   P.for_each_persistent(add);
   P.for_each_derived(add);
-  for (const Field<double>* v : {&im.xb, &im.yb, &im.zb, &im.scratch, &im.acc}) add(*v);
+  for (const Field<double>* v : {&im.xb, &im.yb, &im.zb, &im.scratch, &im.acc, &im.eta_wall})
+    add(*v);
   add(im.repels), add(im.wall_cells), add(im.wet_cells), add(im.live_walls);
   // the implicit viscous step: its matrix, right-hand side, solution and scratch
   const ViscousMatrix& C = im.viscous_matrix;

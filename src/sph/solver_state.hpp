@@ -21,6 +21,8 @@ struct Solver::Impl {
   StepFn step = nullptr;
   Field<double> scratch;
   Field<double> acc;          // per-fluid accumulators of the pair passes
+  Field<double> eta_wall;     // with a yield stress: per fluid particle, the viscosity of its
+                              // wall pairs (eq. 6b), set by the strain-rate pass, Pa s
   std::vector<float> repels;  // 1 for a boundary particle of a repulsive group (eq. 19), else 0
   NeighbourList list;
   TaskBalance shepard_balance, strain_rate_balance, forces_balance;  // per pass: its costs differ

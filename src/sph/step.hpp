@@ -98,10 +98,11 @@ inline void StepKernel<Shape, EffectsT>::step(Solver& s) {
   s.times_.eos_s += t3 - t2;
 
   // 4. strain rate and effective viscosity (eqs. 1-6); a Newtonian run needs no such pass
-  const Law law(P, st, K, im.repels.data());
+  if constexpr (EffectsT::yield) im.eta_wall.resize(nf);
+  const Law law(P, st, K, im.repels.data(), im.eta_wall.data());
   double eta_max = EffectsT::viscous ? st.eta_b_Pa_s : 0.0;
   if constexpr (EffectsT::strain_rate)
-    eta_max = strain_rate_pass(P, list, im.strain_rate_balance, law, K, st, im.acc);
+    eta_max = strain_rate_pass(P, list, im.strain_rate_balance, law, K, st, im.acc, im.eta_wall);
   double t4 = omp_get_wtime();
   if constexpr (EffectsT::strain_rate)
     s.times_.rates_s += t4 - t3;  // compiled out without the pass

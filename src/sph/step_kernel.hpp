@@ -37,7 +37,7 @@ struct StepKernel {
   // Stage 4: the strain rate and the effective viscosity (strain_rate_pass.hpp).
   static double strain_rate_pass(ParticleStore& P, const NeighbourList& L, TaskBalance& balance,
                                  const Law& pair, const Kernel<Shape>& K, const SolverSettings& st,
-                                 Field<double>& acc);
+                                 Field<double>& acc, Field<double>& eta_wall);
 
   // Stage 5: continuity and momentum (forces_pass.hpp), and the boundary probes at the
   // start-of-step time (probe_pass.hpp).

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "pair_terms.hpp"
 #include "pierflow/sph/kernels.hpp"
@@ -40,12 +41,16 @@ template <class EffectsT>
 struct StrainRateTerms {
   double t[6][detail::Near::capacity];
   double vol_j[detail::Near::capacity];  // V_j of a fluid j (a wall's is in its t)
-  // with a yield stress: W_ij of the wall pairs, for the yield pressure (strain_rate_pass)
-  double w[EffectsT::yield ? detail::Near::capacity : 1];
+  // with a yield stress: W_ij and the contact (PairLaw::contact) of the wall pairs, for the
+  // yield pressure and the friction law at the walls (strain_rate_pass)
+  static constexpr std::uint32_t yield_capacity = EffectsT::yield ? detail::Near::capacity : 1;
+  double w[yield_capacity], s[yield_capacity], n[yield_capacity], d[yield_capacity],
+      su[yield_capacity];
 };
 template <bool Wall, class Shape, class EffectsT>
 [[gnu::noinline]] void strain_rate_terms(const PairLaw<Shape, EffectsT> law, const double v_i[3],
-                                         const detail::Near& __restrict nb, std::uint32_t m,
+                                         double p_rho2_i, const detail::Near& __restrict nb,
+                                         std::uint32_t m,
                                          StrainRateTerms<EffectsT>& __restrict out) {
   const double vxi = v_i[0], vyi = v_i[1], vzi = v_i[2];
   for (std::uint32_t k = 0; k < m; ++k) {
@@ -53,7 +58,11 @@ template <bool Wall, class Shape, class EffectsT>
     const double dx = nb.dx[k], dy = nb.dy[k], dz = nb.dz[k];
     const double r = std::sqrt(nb.r2(k));
     double f = law.K.grad_factor(r);
-    if constexpr (EffectsT::yield && Wall) out.w[k] = law.K.w(r);
+    if constexpr (EffectsT::yield && Wall) {
+      out.w[k] = law.K.w(r);
+      const auto c = law.contact(v_i, p_rho2_i, j, f, dx, dy, dz, nb.r2(k));
+      out.s[k] = c.s, out.n[k] = c.n, out.d[k] = c.d, out.su[k] = c.s * c.u;
+    }
     if constexpr (Wall) {
       f *= law.wall_factor(j, dx, dy, dz) * law.vol[j];
     } else {
@@ -114,7 +123,7 @@ template <class EffectsT>
 template <class Shape, class EffectsT>
 inline double StepKernel<Shape, EffectsT>::strain_rate_pass(
     ParticleStore& P, const NeighbourList& L, TaskBalance& balance, const Law& pair,
-    const Kernel<Shape>& K, const SolverSettings& st, Field<double>& acc) {
+    const Kernel<Shape>& K, const SolverSettings& st, Field<double>& acc, Field<double>& eta_wall) {
   const BinghamDruckerPrager law{st.eta_b_Pa_s, st.friction, st.cohesion_Pa, st.papanastasiou_m_s,
                                  st.eta_max_Pa_s};
   const SmagorinskyClosure closure{st.smagorinsky_cs * st.smagorinsky_cs * st.dx_m * st.dx_m};
@@ -126,6 +135,8 @@ inline double StepKernel<Shape, EffectsT>::strain_rate_pass(
   double* sym = acc.data();
   const double* p = P.p.data();
   const double w0 = K.w(0.0);
+  const WallFriction wall{flat_wall_weight(K, st.dx_m, pair.eps2) * st.dx_m * st.dx_m,
+                          0.25 * st.dx_m};
   double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
   {
@@ -143,33 +154,45 @@ inline double StepKernel<Shape, EffectsT>::strain_rate_pass(
     detail::StrainRateTerms<EffectsT> t;
     detail::for_each_coloured(L, balance, [&](std::uint32_t i) {
       const double v_i[3] = {P.vx[i], P.vy[i], P.vz[i]};
-      const double vol_i = P.vol[i];
-      // the 6 sums of i as lanes xx, yy, zz, xy and xz, yz (see detail::V4), and its yield
-      // pressure's sums over the walls
+      const double vol_i = P.vol[i], p_i2 = P.p_rho2[i];
+      // the 6 sums of i as lanes xx, yy, zz, xy and xz, yz (see detail::V4), its yield
+      // pressure's sums over the walls and its wall contact's, sum s_ij and sum n_ij
       detail::V4 l4 = {};
-      detail::V2 l2 = {}, l2p = {};
+      detail::V2 l2 = {}, l2p = {}, l2c = {};
+      double d_i = std::numeric_limits<double>::infinity();  // from the nearest wall surface
+      double su = 0.0;  // sum s_ij u_ij: the speed along the walls, weighted as they act
       detail::for_each_near(P, L, i, L.fluid_first(i), L.wall_first(i), K.support2,
                             [&](const detail::Near& nb, std::uint32_t m) {
-                              detail::strain_rate_terms<false>(pair, v_i, nb, m, t);
+                              detail::strain_rate_terms<false>(pair, v_i, p_i2, nb, m, t);
                               detail::strain_rate_scatter(t, nb, m, vol_i, sym, l4, l2);
                             });
       detail::for_each_near(P, L, i, L.wall_first(i), L.fluid_end(i), K.support2,
                             [&](const detail::Near& nb, std::uint32_t m) {
-                              detail::strain_rate_terms<true>(pair, v_i, nb, m, t);
+                              detail::strain_rate_terms<true>(pair, v_i, p_i2, nb, m, t);
                               for (std::uint32_t k = 0; k < m; ++k) {
                                 l4 += detail::V4{t.t[0][k], t.t[1][k], t.t[2][k], t.t[3][k]};
                                 l2 += detail::V2{t.t[4][k], t.t[5][k]};
                                 if constexpr (EffectsT::yield) {
                                   const double vw = pair.vol[nb.j[k]] * t.w[k];
                                   l2p += detail::V2{vw * p[nb.j[k]], vw};
+                                  l2c += detail::V2{t.s[k], t.n[k]};
+                                  su += t.su[k];
+                                  d_i = std::min(d_i, t.d[k]);
                                 }
                               }
                             });
       double* si = sym + detail::kStrainRateSums<EffectsT> * std::size_t{i};
       for (int k = 0; k < 4; ++k) si[k] += l4[k];
       for (int k = 0; k < 2; ++k) si[4 + k] += l2[k];
-      if constexpr (EffectsT::yield)
-        for (int k = 0; k < 2; ++k) si[6 + k] += l2p[k];
+      if constexpr (EffectsT::yield) {
+        // the sums are i's own: its yield pressure and the walls' normal stress, complete
+        si[6] = (si[6] + l2p[0]) / (si[7] + l2p[1]);
+        si[7] = wall.wall_pressure(vol_i, l2c[0], d_i, P.mass * l2c[1]);
+        // the viscosity at the slip rate; the viscosity pass takes the smaller of it and that at
+        // the own strain rate (the larger rate), once that is known
+        const double slip = l2c[0] > 0.0 ? su / l2c[0] : 0.0;
+        eta_wall[i] = law.viscosity(wall.slip_rate(slip, d_i), si[7]);
+      }
     });
     auto viscosity = [&](std::uint32_t i) {
       const double* g = sym + detail::kStrainRateSums<EffectsT> * std::size_t{i};
@@ -181,12 +204,22 @@ inline double StepKernel<Shape, EffectsT>::strain_rate_pass(
           exx * exx + eyy * eyy + ezz * ezz + 2.0 * (exy * exy + exz * exz + eyz * eyz);
       const double gamma_dot = std::sqrt(2.0 * e2);
       double eta = st.eta_b_Pa_s;
-      if constexpr (EffectsT::yield) eta = law.viscosity(gamma_dot, g[6] / g[7]);
-      if constexpr (EffectsT::closure) eta += closure.viscosity(P.rho[i], gamma_dot);
-      P.eta[i] = eta;
-      eta_max = std::max(eta_max, eta);
+      if constexpr (EffectsT::yield) eta = law.viscosity(gamma_dot, g[6]);
+      double eddy = 0.0;
+      if constexpr (EffectsT::closure) eddy = closure.viscosity(P.rho[i], gamma_dot);
+      P.eta[i] = eta + eddy;
+      eta_max = std::max(eta_max, eta + eddy);
+      if constexpr (EffectsT::yield) {
+        eta_wall[i] = std::min(eta_wall[i], law.viscosity(gamma_dot, g[7])) + eddy;
+        eta_max = std::max(eta_max, eta_wall[i]);
+      }
     };
-    detail::for_each_owned(L, balance, viscosity, std::array<double*, 1>{P.eta.data()});
+    if constexpr (EffectsT::yield) {
+      detail::for_each_owned(L, balance, viscosity,
+                             std::array<double*, 2>{P.eta.data(), eta_wall.data()});
+    } else {
+      detail::for_each_owned(L, balance, viscosity, std::array<double*, 1>{P.eta.data()});
+    }
   }
   return eta_max;
 }

@@ -111,12 +111,14 @@ RunPlan plan_run(const scene::Scene& scene, const sph::Solver& solver, double du
   // The grids' cells and the neighbour lists reach the kernel's support plus the Verlet skin.
   // The half lists hold about half the lattice points of that sphere per fluid particle (each
   // fluid pair once, every boundary neighbour), 4 bytes each; the pair passes add 6 doubles per
-  // fluid particle (the strain rate of the rates pass; docs/performance.md).
+  // fluid particle (the strain rate of the rates pass; docs/performance.md), 9 with a yield
+  // stress (its yield pressure, the walls' normal stress and the wall viscosity).
   const double reach = sph::support_over_h(scene.settings.kernel) * solver.smoothing_length() *
                        (1.0 + scene.settings.neighbour_skin);
   const sph::CellGrid grid(scene.settings.domain, reach);
   const double entries = 0.5 * 4.0 / 3.0 * std::numbers::pi * std::pow(reach / plan.dx_m, 3);
-  const double per_fluid = sizeof(std::uint32_t) * entries + 6 * sizeof(double);
+  const double rate_doubles = sph::EffectSet::from(scene.settings).yield_stress ? 9.0 : 6.0;
+  const double per_fluid = sizeof(std::uint32_t) * entries + rate_doubles * sizeof(double);
   plan.memory_bytes = solver_bytes_per_particle(solver.particles()) * solver.particles().size() +
                       kSolverBytesPerCell * grid.cell_count() +
                       static_cast<std::size_t>(per_fluid * plan.fluid);

@@ -69,7 +69,7 @@ TEST(StudyFlows, ViscousDebrisRestsAgainstThePierAndLoadsItMoreThanLowViscous) {
   ASSERT_TRUE(viscous.settled);
   EXPECT_GE(viscous.settle_margin, 2.0);
   // ... and rests against the pier with at least five times the low-viscous flow's final load
-  // (measured: 11.3 N against 0.35 N) and a tenth of its own peak.
+  // (measured: 13.9 N against 0.17 N) and a tenth of its own peak.
   EXPECT_GT(viscous.static_N, 5.0 * std::abs(low.window_mean_N));
   EXPECT_GT(viscous.static_N, 0.1 * viscous.peak_N);
 }

@@ -302,12 +302,13 @@ TEST(Plan, CountsMemoryStepsAndWallTimeOfABuiltScene) {
   // repulsion flag per particle, 16 bytes per grid cell.
   EXPECT_EQ(solver_bytes_per_particle(solver.particles()), 23u * 8 + 1 + 2 + 4 + 8 + 8 + 4);
   // and per fluid particle 4 bytes per half-list entry (half the lattice points within the
-  // lists' reach, 2 h (1 + skin)) and 6 doubles of the pair passes' accumulators
+  // lists' reach, 2 h (1 + skin)) and, with the yield stress, 9 doubles of the pair passes'
+  // accumulators and the wall viscosity
   const double reach = 2.0 * solver.smoothing_length() * (1.0 + scene.settings.neighbour_skin);
   const sph::CellGrid grid(scene.settings.domain, reach);
   const double entries = 2.0 / 3.0 * std::numbers::pi * std::pow(reach / plan.dx_m, 3);
   EXPECT_EQ(plan.memory_bytes, 211u * scene.particles.size() + 16u * grid.cell_count() +
-                                   static_cast<std::size_t>((4.0 * entries + 48.0) * 1000.0));
+                                   static_cast<std::size_t>((4.0 * entries + 72.0) * 1000.0));
   EXPECT_EQ(plan.scheme, "viscous+yield+repulsion+implicit-viscosity, cubic-spline, h/dx 1.3");
   EXPECT_FALSE(plan_run(scene, solver, 2.0, 0.5, std::nullopt).wall_time_s);
 }

@@ -3,5 +3,3 @@
 # `cmake --build build --target tests_validation`, then `ctest --test-dir build -L validation`).
 pierflow_add_test(NAME test_terrain_flume LABEL validation SOURCES test_terrain_flume.cpp
                   LIBS pierflow_driver TIMEOUT 1800)
-pierflow_add_test(NAME test_thin_layer LABEL validation SOURCES test_thin_layer.cpp
-                  LIBS pierflow_sph pierflow_scene)

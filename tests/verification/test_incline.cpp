@@ -170,11 +170,37 @@ TEST(Incline, AboveYieldPlugVelocityWithTheImplicitStep) {
             0.05);
 }
 
+TEST(Incline, ThinFrictionalLayersAboveTheirYieldAngleSlide) {
+  // Case 4's material (mu = 0.1048) on the flume's slope (tan(8.65 deg) = 0.152), one to ten
+  // particles thick: every layer slides. From two particles on, within 15 % of the analytic
+  // film's mean velocity after 1 s (thin_layer.hpp). One particle spans the film's whole viscous
+  // profile and cannot carry its internal shear: it slides as a block on the friction law of the
+  // walls (eq. 6b), faster than the film and slower than a block with friction alone,
+  // g (sin(theta) - mu cos(theta)) t (docs/validation.md, "Thin frictional layers").
+  namespace tl = verification::thin_layer;
+  constexpr double t_end = 1.0, tolerance = 0.15;
+  for (int layers : {1, 2, 3, 10}) {
+    const double u = tl::layer_mean_velocity(layers, t_end);
+    const double film = tl::film_mean_velocity(layers * tl::kDx, t_end);
+    std::printf(
+        "sliding thin layer of %2d particles (%.2f m): mean velocity %.4f m/s at %.1f s, "
+        "film %.4f m/s (%+.1f %%)\n",
+        layers, layers * tl::kDx, u, t_end, film, 100.0 * (u / film - 1.0));
+    if (layers == 1) {
+      const double block = tl::kG * (std::sin(tl::kTheta) - tl::kMu * std::cos(tl::kTheta)) * t_end;
+      EXPECT_GT(u, film);
+      EXPECT_LT(u, block);
+    } else {
+      EXPECT_NEAR(u, film, tolerance * film) << layers << " particles";
+    }
+  }
+}
+
 TEST(Incline, ThinFrictionalLayersInsideTheirYieldAngleStay) {
   // Case 4's material on the flume's slope with a friction 5 % above it (mu = 0.16 against
   // tan(8.65 deg) = 0.152), one to ten particles thick: held, every layer's mean velocity stays
-  // below 1e-3 m/s over 1 s (without friction they reach 1.1 to 1.4 m/s). The other side of the
-  // validation tier's ThinLayer test, which asks the same layers to slide at mu = 0.1048.
+  // below 1e-3 m/s over 1 s (without friction they reach 1.1 to 1.4 m/s). The other side of
+  // ThinFrictionalLayersAboveTheirYieldAngleSlide.
   for (int layers : {1, 2, 3, 10}) {
     const double u = verification::thin_layer::layer_mean_velocity(layers, 1.0, 0.16);
     std::printf("held thin layer of %2d particles: mean velocity %.2e m/s at 1 s\n", layers, u);

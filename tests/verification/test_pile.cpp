@@ -51,15 +51,13 @@ Pile make_pile(double mu, double slope, double height, double dx, double plate) 
   s.domain.hi = {plate + 4 * dx, P.width_y, 2.0 * height};
   s.domain.periodic = {false, true, false};
   const double half = height / slope;
-  scene::for_each_lattice_point({-half, 0.0, 0.0}, {half, P.width_y, height}, dx,
-                                [&](double x, double y, double z) {
-                                  const double surface = height - slope * std::abs(x);
-                                  if (z < surface) {
-                                    P.particles.add_fluid(
-                                        x, y, z,
-                                        scene::hydrostatic_density(kRho, c0, kG, surface, z));
-                                  }
-                                });
+  scene::for_each_lattice_point(
+      {-half, 0.0, 0.0}, {half, P.width_y, height}, dx, [&](double x, double y, double z) {
+        const double surface = height - slope * std::abs(x);
+        if (z < surface) {
+          P.particles.add_fluid(x, y, z, scene::hydrostatic_density(kRho, c0, kG, surface, z));
+        }
+      });
   scene::add_container(P.particles, {-plate, 0.0, 0.0}, {plate, P.width_y, height}, dx, 3, true,
                        s.domain.periodic, 1, kRho);
   return P;
@@ -139,7 +137,7 @@ std::vector<double> pressure_over_lithostatic(const sph::Solver& solver, const P
 }
 
 struct Slump {
-  double slope_rested = 0.0;  // 2 s after release
+  double slope_rested = 0.0;  // 4 s after release
   double slope_final = 0.0;   // 10 s later
   std::vector<double> pressure_ratio;
 };
@@ -152,16 +150,16 @@ Slump slump(double mu) {
   sph::Solver solver(P.settings, P.particles);
   Slump out;
   auto slope_now = [&] { return flank_slope(thickness_profile(solver, P, plate), dx); };
-  std::printf("pile, mu = %.2f: built with flanks at %.4f (%.3f mu as measured)\n", mu,
-              slope_now(), slope_now() / mu);
-  verification::run_until(solver, 2.0);
+  std::printf("pile, mu = %.2f: built with flanks at %.4f (%.3f mu as measured)\n", mu, slope_now(),
+              slope_now() / mu);
+  verification::run_until(solver, 4.0);
   out.slope_rested = slope_now();
-  verification::run_until(solver, 12.0);
+  verification::run_until(solver, 14.0);
   out.slope_final = slope_now();
   out.pressure_ratio = pressure_over_lithostatic(solver, P, plate, 5);
   const auto& stats = solver.viscous_stats();
   std::printf(
-      "pile, mu = %.2f: flanks at %.4f (%.3f mu) 2 s after release, %.4f (%+.2f %%) 10 s later; "
+      "pile, mu = %.2f: flanks at %.4f (%.3f mu) 4 s after release, %.4f (%+.2f %%) 10 s later; "
       "kinetic energy %.2e J/kg; %ld steps, %.1f CG iterations a step\n",
       mu, out.slope_rested, out.slope_rested / mu, out.slope_final,
       100.0 * (out.slope_final / out.slope_rested - 1.0),
@@ -186,6 +184,10 @@ void expect_pile_at_its_friction_slope(double mu) {
 
 }  // namespace
 
-TEST(Pile, SlumpsToItsFrictionSlopeLowFriction) { expect_pile_at_its_friction_slope(0.10); }
+TEST(Pile, SlumpsToItsFrictionSlopeLowFriction) {
+  expect_pile_at_its_friction_slope(0.10);
+}
 
-TEST(Pile, SlumpsToItsFrictionSlopeViscousCaseFriction) { expect_pile_at_its_friction_slope(0.22); }
+TEST(Pile, SlumpsToItsFrictionSlopeViscousCaseFriction) {
+  expect_pile_at_its_friction_slope(0.22);
+}

@@ -77,8 +77,8 @@ Channel make_channel(int layers, double tau_y, double eta_max, double mixing_len
   s.domain.periodic = {true, true, false};
   scene::add_fluid_box(ch.particles, {0, 0, 0}, {side, side, kGap}, dx,
                        [](double) { return kRho; });
-  scene::add_container(ch.particles, {0, 0, 0}, {side, side, kGap}, dx, 3, false,
-                       s.domain.periodic, 1, kRho);
+  scene::add_container(ch.particles, {0, 0, 0}, {side, side, kGap}, dx, 3, false, s.domain.periodic,
+                       1, kRho);
   return ch;
 }
 
@@ -102,7 +102,8 @@ Profile layer_profile(const sph::Solver& solver, int layers) {
     sum[k] += P.vx[i], zsum[k] += P.z[i], ++count[k];
   }
   Profile out;
-  for (int k = 0; k < layers; ++k) out.z.push_back(zsum[k] / count[k]), out.u.push_back(sum[k] / count[k]);
+  for (int k = 0; k < layers; ++k)
+    out.z.push_back(zsum[k] / count[k]), out.u.push_back(sum[k] / count[k]);
   return out;
 }
 
@@ -146,12 +147,11 @@ TEST(Poiseuille, NewtonianParabola) {
 }
 
 TEST(Poiseuille, BinghamPlug) {
-  // Yield stress giving a plug over 30 % of the half gap. The error does not fall with the
-  // resolution at these spacings: it is the plug's speed, 3-4 % above the rigid plug's, from the
-  // SPH strain rate smoothing the yield surface over a kernel support (docs/validation.md); the
-  // yield surface itself is checked by BinghamRigidCoreWithImplicitViscosity. Every resolution
-  // must stay within 3 %.
-  for (int layers : {8, 12, 18, 27}) EXPECT_LT(profile_error(layers, 0.3 * kRho * kG * 0.5 * kGap), 0.03);
+  // Yield stress giving a plug over 30 % of the half gap: the error falls with the resolution,
+  // to about 2 % at 27 layers, where the rest is the plug's speed from the SPH strain rate
+  // smoothing the yield surface over a kernel support (docs/validation.md); the yield surface
+  // itself is checked by BinghamRigidCoreWithImplicitViscosity.
+  check_convergence(0.3 * kRho * kG * 0.5 * kGap, {8, 12, 18, 27}, 0.025);
 }
 
 TEST(Poiseuille, SmagorinskyClosure) {
@@ -230,9 +230,10 @@ TEST(Poiseuille, WallForceCarriesTheBodyForce) {
     solver.step();
     const sph::BoundaryProbe& probe = solver.probes().at(0);
     const double body = solver.particles().mass * c.particles.count(sph::Kind::fluid) * kG;
-    std::printf("alpha %.1f: force on the plates (%.6f, %.2e, %.2e) N, body force %.6f N (%+.3f %%)\n",
-                alpha, probe.force_N[0], probe.force_N[1], probe.force_N[2], body,
-                100.0 * (probe.force_N[0] / body - 1.0));
+    std::printf(
+        "alpha %.1f: force on the plates (%.6f, %.2e, %.2e) N, body force %.6f N (%+.3f %%)\n",
+        alpha, probe.force_N[0], probe.force_N[1], probe.force_N[2], body,
+        100.0 * (probe.force_N[0] / body - 1.0));
     EXPECT_NEAR(probe.force_N[0], body, 0.02 * body) << "alpha " << alpha;
     EXPECT_NEAR(probe.force_N[1], 0.0, 1e-3 * body) << "alpha " << alpha;
     EXPECT_NEAR(probe.force_N[2], 0.0, 1e-3 * body) << "alpha " << alpha;

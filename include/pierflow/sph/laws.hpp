@@ -1,6 +1,6 @@
 #pragma once
-// Constitutive and interaction laws (docs/theory.md §1, §3): small stateless inline functions, apart
-// from the neighbour loops that call them.
+// Constitutive and interaction laws (docs/theory.md §1, §3): small stateless inline functions,
+// apart from the neighbour loops that call them.
 #include <algorithm>
 #include <cmath>
 
@@ -67,12 +67,45 @@ struct BinghamDruckerPrager {
     const double tau_y = yield_stress(p);
     if (!(tau_y > 0.0)) return std::min(eta_b, eta_max);  // no yield stress here: Newtonian
     const double m_tau = std::max(m * tau_y, plug_factor * eta_max);  // m' tau_y, Pa s
-    const double x = m_tau / tau_y * gamma_dot;            // m' gamma_dot
+    const double x = m_tau / tau_y * gamma_dot;                       // m' gamma_dot
     // tau_y (1 - exp(-x)) / gamma_dot = m' tau_y (1 - exp(-x)) / x; the series keeps it exact
     // near x = 0.
     const double g = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
     return std::min(eta_b + m_tau * g, eta_max);
   }
+};
+
+// The friction law of a yield-stress fluid at the walls, eq. 6b: the viscosity of fluid
+// particle i's pairs with boundary particles. The Morris wall operator's force on i is
+// 2 eta V_i S_i |v_i| (S_i its Morris wall weight); for a particle at distance d_i from the
+// wall surface it slips over at u_i (its speed along the walls, each wall pair's weighted by
+// its Morris weight, so that the acoustic noise of the normal velocity in a resting deposit does
+// not count as slip), the slip rate is gamma_s = k u_i / d_i and the stress acts on
+// the area A_i = 2 V_i S_i d_i / k, k = S_flat dx^2 the weight of a particle resting on a flat
+// wall half a spacing above it (flat_wall_weight, pair_terms.hpp; about 0.9), so that such a
+// particle has A_i = dx^2. The yield stress takes the walls' normal stress there,
+// p_w = F_n / A_i (F_n the normal force of the walls on i, from their pressure and repulsion),
+// and the shear rate is the larger of the particle's own and gamma_s. Slipping at its base (a
+// plug, or a layer one particle thick), the particle's own rate, centred half a spacing above the
+// wall, misses the shear in between: gamma_s is the larger (about twice), and the wall force is
+// the Coulomb friction of the wall's normal force plus the Bingham stress,
+//   |F_t| = c A_i + mu F_n (1 - exp(-m' gamma_s)) + eta_b gamma_s A_i   (below the cap),
+// where the own viscosity gave 1.9 times the yield stress. Sheared up to the wall, the own rate
+// is about as large, and the wall pairs take about the viscosity of the fluid pairs
+// (docs/theory.md §1).
+struct WallFriction {
+  double k;        // S_flat dx^2, -
+  double d_min_m;  // the least distance a slip rate is taken over (a quarter spacing), m
+
+  // The normal stress of the walls at a particle of volume vol_i (m^3), Morris wall weight s_i
+  // (1/m^2) and distance d_i (m) from the wall, on which the walls' normal force is f_n (N),
+  // Pa; 0 where it touches no wall or is pulled towards it.
+  double wall_pressure(double vol_i, double s_i, double d_i, double f_n) const {
+    const double area = 2.0 * vol_i * s_i * std::max(d_i, d_min_m) / k;
+    return area > 0.0 ? std::max(f_n, 0.0) / area : 0.0;
+  }
+  // The slip rate gamma_s of a particle slipping at u_i (m/s) at distance d_i (m), 1/s.
+  double slip_rate(double speed, double d_i) const { return k * speed / std::max(d_i, d_min_m); }
 };
 
 // Sub-particle-scale turbulence closure: the Smagorinsky (1963) eddy viscosity in the SPH form
