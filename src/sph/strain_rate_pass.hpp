@@ -83,7 +83,8 @@ template <bool Wall, class Shape, class EffectsT>
 // restrict-qualified parameters let i's sums stay in registers through the scatter: inlined,
 // they were kept in memory, stored and reloaded for every pair.
 // With a yield stress each particle also keeps, after its six sums, the two sums of its
-// yield pressure (strain_rate_pass), which only its own pass adds to.
+// yield pressure (strain_rate_pass), which only its own pass adds to and which it replaces, at
+// its end, by its yield pressure and the walls' normal stress at it.
 template <class EffectsT>
 inline constexpr std::size_t kStrainRateSums = EffectsT::yield ? 8 : 6;  // values per particle
 template <class EffectsT>
@@ -119,7 +120,9 @@ template <class EffectsT>
 // pressure away from walls, and next to a wall the pressure the wall carries. The own pressure
 // of a particle in a layer one or two particles thick is about zero whatever the layer weighs,
 // so such a layer had no friction at its base and ran on down slopes far below its yield angle
-// (docs/theory.md §1).
+// (docs/theory.md §1). The wall pairs take the wall viscosity of the friction law at the walls
+// (eq. 6b, WallFriction in laws.hpp), written to eta_wall: the law at the larger of the
+// particle's strain rate and its slip rate, on the walls' normal stress.
 template <class Shape, class EffectsT>
 inline double StepKernel<Shape, EffectsT>::strain_rate_pass(
     ParticleStore& P, const NeighbourList& L, TaskBalance& balance, const Law& pair,
