@@ -90,9 +90,9 @@ struct BinghamDruckerPrager {
 // wall, misses the shear in between: gamma_s is the larger (about twice), and the wall force is
 // the Coulomb friction of the wall's normal force plus the Bingham stress,
 //   |F_t| = c A_i + mu F_n (1 - exp(-m' gamma_s)) + eta_b gamma_s A_i   (below the cap),
-// where the own viscosity gave 1.9 times the yield stress. Sheared up to the wall, the own rate
-// is about as large, and the wall pairs take about the viscosity of the fluid pairs
-// (docs/theory.md §1).
+// where the own viscosity gave 1.84 times the yield stress (cubic spline; 1.90 Wendland). Sheared
+// up to the wall, the own rate is about as large, and the wall pairs take about the viscosity of
+// the fluid pairs (docs/theory.md §1).
 struct WallFriction {
   double k;        // S_flat dx^2, -
   double d_min_m;  // the least distance a slip rate is taken over (a quarter spacing), m
