@@ -118,7 +118,8 @@ struct PairLaw {
   }
 
   // The wall contact of fluid particle i (velocity v_i, p_i / rho_i^2 = p_rho2_i) and boundary
-  // particle j (x_ij = (dx, dy, dz), r2, grad_i W_ij = f x_ij), for the friction law at the
+  // particle j (x_ij = (dx, dy, dz), r = |x_ij|, r2 = r^2, grad_i W_ij = f x_ij, no-slip factor
+  // beta = wall_factor(j, dx, dy, dz)), for the friction law at the
   // walls (eq. 6b, laws.hpp): the pair's Morris weight s = -V_j f beta r^2 / (r^2 + eps^2)
   // (1/m^2), of which the wall pair's viscous acceleration is -2 eta s v_i / rho_i; n, the
   // component along j's wall normal of the acceleration of i due to j's pressure and repulsion
@@ -127,12 +128,12 @@ struct PairLaw {
   struct Contact {
     double s, n, d, u;
   };
-  Contact contact(const double v_i[3], double p_rho2_i, std::uint32_t j, double f, double dx,
-                  double dy, double dz, double r2) const {
+  Contact contact(const double v_i[3], double p_rho2_i, std::uint32_t j, double f, double beta,
+                  double dx, double dy, double dz, double r, double r2) const {
     const double normal = dx * nx[j] + dy * ny[j] + dz * nz[j];
-    const double s = -vol[j] * f * no_slip_factor(normal - depth[j], depth[j]) * r2 / (r2 + eps2);
+    const double s = -vol[j] * f * beta * r2 / (r2 + eps2);
     double kx = -m * f * (p_rho2_i + p_rho2[j]);
-    if constexpr (EffectsT::repulsion) kx += repulsion_term(j, std::sqrt(r2));
+    if constexpr (EffectsT::repulsion) kx += repulsion_term(j, r);
     const double vn = v_i[0] * nx[j] + v_i[1] * ny[j] + v_i[2] * nz[j];
     const double v2 = v_i[0] * v_i[0] + v_i[1] * v_i[1] + v_i[2] * v_i[2];
     return {s, kx * normal, normal - depth[j], std::sqrt(std::max(v2 - vn * vn, 0.0))};

@@ -58,13 +58,14 @@ template <bool Wall, class Shape, class EffectsT>
     const double dx = nb.dx[k], dy = nb.dy[k], dz = nb.dz[k];
     const double r = std::sqrt(nb.r2(k));
     double f = law.K.grad_factor(r);
-    if constexpr (EffectsT::yield && Wall) {
-      out.w[k] = law.K.w(r);
-      const auto c = law.contact(v_i, p_rho2_i, j, f, dx, dy, dz, nb.r2(k));
-      out.s[k] = c.s, out.n[k] = c.n, out.d[k] = c.d, out.su[k] = c.s * c.u;
-    }
     if constexpr (Wall) {
-      f *= law.wall_factor(j, dx, dy, dz) * law.vol[j];
+      const double beta = law.wall_factor(j, dx, dy, dz);
+      if constexpr (EffectsT::yield) {
+        out.w[k] = law.K.w(r);
+        const auto c = law.contact(v_i, p_rho2_i, j, f, beta, dx, dy, dz, r, nb.r2(k));
+        out.s[k] = c.s, out.n[k] = c.n, out.d[k] = c.d, out.su[k] = c.s * c.u;
+      }
+      f *= beta * law.vol[j];
     } else {
       out.vol_j[k] = law.vol[j];
     }
@@ -138,8 +139,10 @@ inline double StepKernel<Shape, EffectsT>::strain_rate_pass(
   double* sym = acc.data();
   const double* p = P.p.data();
   const double w0 = K.w(0.0);
-  const WallFriction wall{flat_wall_weight(K, st.dx_m, pair.eps2) * st.dx_m * st.dx_m,
-                          0.25 * st.dx_m};
+  // the flat wall's weight only with a yield stress, the one law that takes it
+  const double k_flat =
+      EffectsT::yield ? flat_wall_weight(K, st.dx_m, pair.eps2) * st.dx_m * st.dx_m : 0.0;
+  const WallFriction wall{k_flat, 0.25 * st.dx_m};
   double eta_max = 0.0;
 #pragma omp parallel reduction(max : eta_max)
   {
