@@ -423,7 +423,6 @@ DesignLoads design_loads(const PierAssessment& p, const RunRecord& run, const Se
     d.peak.why = d.static_load.why = "the flow did not reach the pier";
     return d;
   }
-  const std::string width_note = resolution_note(p.resolution, {Quantity::pier_width});
   // Peak: the simulated peak against the empirical estimates with resolved inputs.
   {
     GoverningLoad& g = d.peak;
@@ -474,7 +473,7 @@ DesignLoads design_loads(const PierAssessment& p, const RunRecord& run, const Se
           lowest->name);
     }
     g.characteristic_N = g.governs == "simulated" ? *g.simulated_N : *g.empirical_N;
-    if (g.governs == "simulated") g.unresolved = width_note;
+    if (g.governs == "simulated") g.unresolved = resolution_note(p.resolution, kPeakLoadRestsOn);
   }
   // Static: the settled simulated load against the hydrostatic load on the final deposit.
   {
@@ -502,7 +501,7 @@ DesignLoads design_loads(const PierAssessment& p, const RunRecord& run, const Se
           report::format_force(*g.simulated_N), report::format_force(*g.empirical_N), s.static_k);
     }
     g.characteristic_N = g.governs == "simulated" ? *g.simulated_N : *g.empirical_N;
-    if (g.governs == "simulated") g.unresolved = width_note;
+    if (g.governs == "simulated") g.unresolved = resolution_note(p.resolution, kStaticLoadRestsOn);
   }
   d.peak.design_N = d.peak.factor * *d.peak.characteristic_N;
   d.static_load.design_N = d.static_load.factor * *d.static_load.characteristic_N;

@@ -19,6 +19,10 @@ json optional_number(const std::optional<double>& v) {
   return v ? json(*v) : json(nullptr);
 }
 
+json optional_text(const std::string& text) {
+  return text.empty() ? json(nullptr) : json(text);
+}
+
 json loads_json(const PierAssessment& p, const LoadFigures& L, std::string component,
                 const Settings& s) {
   json j = {
@@ -57,11 +61,8 @@ json loads_json(const PierAssessment& p, const LoadFigures& L, std::string compo
            100.0 * s.settle.zero_fraction_of_peak, s.settle.marginal_factor)},
       {"not_settled_reasons", L.not_settled_reasons},
       {"amplification", optional_number(L.amplification)},
-      {"unresolved",
-       [&]() -> json {
-         const std::string note = resolution_note(p.resolution, {Quantity::pier_width});
-         return note.empty() ? json(nullptr) : json(note);
-       }()},
+      {"unresolved", optional_text(resolution_note(p.resolution, kStaticLoadRestsOn))},
+      {"peak_unresolved", optional_text(resolution_note(p.resolution, kPeakLoadRestsOn))},
       {"characteristic", true},
   };
   if (!L.static_N) {
@@ -130,7 +131,7 @@ json cross_checks_json(const PierAssessment& p) {
                     {"ratio_simulated_to_estimate", optional_number(c.ratio)},
                     {"empirical", true},
                     {"resolved", c.unresolved.empty()},
-                    {"unresolved", c.unresolved.empty() ? json(nullptr) : json(c.unresolved)},
+                    {"unresolved", optional_text(c.unresolved)},
                     {"note", c.note}});
   }
   return {
@@ -238,7 +239,7 @@ json verdict_json(const Verdict& v) {
     not_checked.push_back({{"check", c.check}, {"pier", c.pier}, {"why", c.why}});
   }
   return {{"outcome", to_string(v.outcome)},
-          {"why", v.why.empty() ? json(nullptr) : json(v.why)},
+          {"why", optional_text(v.why)},
           {"failing", failing},
           {"passing", passing},
           {"not_checked", not_checked},
@@ -278,13 +279,13 @@ json resolution_json(const PierAssessment& p) {
 json governing_json(const GoverningLoad& g) {
   return {{"simulated_N", optional_number(g.simulated_N)},
           {"empirical_N", optional_number(g.empirical_N)},
-          {"empirical_name", g.empirical_name.empty() ? json(nullptr) : json(g.empirical_name)},
+          {"empirical_name", optional_text(g.empirical_name)},
           {"governs", g.governs},
           {"why", g.why},
           {"characteristic_N", optional_number(g.characteristic_N)},
           {"factor", g.factor},
           {"design_N", optional_number(g.design_N)},
-          {"unresolved", g.unresolved.empty() ? json(nullptr) : json(g.unresolved)}};
+          {"unresolved", optional_text(g.unresolved)}};
 }
 
 json design_json(const PierAssessment& p) {
@@ -334,7 +335,7 @@ json regime_json(const PierAssessment& p) {
       {"limits", fmt::format("laminar below {:g}, turbulent above {:g} (docs/theory.md eq. 24)",
                              material::kLowerCriticalReynolds, material::kUpperCriticalReynolds)},
       {"resolved", r.unresolved.empty()},
-      {"unresolved", r.unresolved.empty() ? json(nullptr) : json(r.unresolved)},
+      {"unresolved", optional_text(r.unresolved)},
       {"estimate", estimate},
       {"closure", {{"on", r.closure_on}, {"basis", r.closure_basis}}},
       {"contradicts", r.contradicts},
@@ -365,7 +366,7 @@ json reach_json(const PierAssessment& p) {
           {"front_stopped", r.front_stopped},
           {"front_passed", r.front_passed},
           {"estimated_arrival_s", optional_number(r.estimated_arrival_s)},
-          {"why", r.why.empty() ? json(nullptr) : json(r.why)}};
+          {"why", optional_text(r.why)}};
 }
 
 }  // namespace
@@ -446,11 +447,8 @@ json assessment_json(const Assessment& a) {
         {"casing_height_m", in.reached ? json(casing_height_m(in)) : json(nullptr)},
         {"local_scour_m", in.froude ? json(p.scour_depth_m) : json(nullptr)},
         {"local_scour_unresolved",
-         [&]() -> json {
-           const std::string note = resolution_note(
-               p.resolution, {Quantity::flow_depth, Quantity::velocity, Quantity::pier_width});
-           return note.empty() ? json(nullptr) : json(note);
-         }()},
+         optional_text(resolution_note(
+             p.resolution, {Quantity::flow_depth, Quantity::velocity, Quantity::pier_width}))},
         {"withheld", withheld}}},
       {"recommendations", recommendations},
   };

@@ -41,8 +41,9 @@ Resolution judge_resolution(const ResolutionInputs& in) {
   add(Quantity::flow_depth, "flow_depth", "the flow depth at the pier", "dx",
       in.flow_depth_m ? std::optional<double>(*in.flow_depth_m / dx) : std::nullopt,
       kMinFlowDepth_dx, "approach flow depth h over the particle spacing",
-      {"Fr", "Re and the regime", "the empirical peak-load cross-checks", "the empirical run-up",
-       "the HEC-18 local scour", "the Froude-number, deposit and foundation-depth checks"});
+      {"the simulated peak load", "Fr", "Re and the regime", "the empirical peak-load cross-checks",
+       "the empirical run-up", "the HEC-18 local scour",
+       "the Froude-number, deposit and foundation-depth checks"});
   add(Quantity::velocity, "velocity_sample", "the approach-velocity sample", "particles",
       in.velocity_particles ? std::optional<double>(static_cast<double>(*in.velocity_particles))
                             : std::nullopt,

@@ -43,13 +43,13 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
   for (const std::string& w : a.warnings) fmt::print(out, "  warning: {}\n", w);
   if (!p.reach.reached) {
     // No load, risk level or recommendation for a pier the flow did not reach.
-    fmt::print(out,
-               "  load:          not assessed (largest filtered load {} on the {}, {} counts "
-               "as reaching the pier)\n",
-               pages::format_force(p.reach.largest_load_N),
-               p.load_component == assess::LoadComponent::impact_face ? "impact face"
-                                                                      : "whole pier (net)",
-               pages::format_force(p.reach.threshold_N));
+    fmt::print(
+        out,
+        "  load:          not assessed (largest filtered load {} on the {}, {} counts "
+        "as reaching the pier)\n",
+        pages::format_force(p.reach.largest_load_N),
+        p.load_component == assess::LoadComponent::impact_face ? "impact face" : "whole pier (net)",
+        pages::format_force(p.reach.threshold_N));
     fmt::print(out, "  blockage risk: not assessed\n");
     for (const assess::Finding& f : p.risk.reasons) {
       fmt::print(out, "    - from the site data: {}\n", f.because);
@@ -71,9 +71,12 @@ void print_first_screen(std::ostream& out, const assess::Assessment& a) {
            (F.not_settled_reasons.empty() ? F.amplification_note : F.not_settled_reasons.front()) +
            (F.settle_margin ? "; " + pages::settle_margin_text(F) : std::string());
   };
-  fmt::print(out, "  peak load:     {} filtered at t = {:.3g} s (raw maximum {}) on the {}; {}\n",
+  fmt::print(out, "  peak load:     {} filtered at t = {:.3g} s (raw maximum {}) on the {}; {}{}\n",
              pages::format_force(L.peak_N), L.peak_time_s, pages::format_force(L.peak_raw_N),
-             face ? "impact face" : "whole pier (net)", a.settings.filter.kind());
+             face ? "impact face" : "whole pier (net)", a.settings.filter.kind(),
+             assess::resolution_note(p.resolution, assess::kPeakLoadRestsOn).empty()
+                 ? ""
+                 : " [unresolved]");
   fmt::print(out, "  static load:   {}\n", static_line(L));
   if (face) {
     const assess::LoadFigures& N = p.net_loads;

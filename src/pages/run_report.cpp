@@ -4,8 +4,8 @@
 #include "pierflow/material/material.hpp"
 #include "pierflow/pages/pages.hpp"
 #include "pierflow/report/atomic_file.hpp"
-#include "pierflow/report/svg.hpp"
 #include "pierflow/report/quantity.hpp"
+#include "pierflow/report/svg.hpp"
 #include "pierflow/rundir/layout.hpp"
 #include "summary_rows.hpp"
 
@@ -143,9 +143,8 @@ std::string design_html(const assess::PierAssessment& p) {
     h += fmt::format(
         "<tr><td>peak overturning moment</td><td>{}</td><td>-</td><td>simulated</td><td>{}</td>"
         "<td>{:g}</td><td><b>{}</b></td></tr>\n",
-        format_moment(d.moment_characteristic_N_m),
-        format_moment(d.moment_characteristic_N_m), d.dynamic_factor,
-        format_moment(d.moment_design_N_m));
+        format_moment(d.moment_characteristic_N_m), format_moment(d.moment_characteristic_N_m),
+        d.dynamic_factor, format_moment(d.moment_design_N_m));
   }
   return h + "</table>\n";
 }
@@ -177,8 +176,7 @@ std::string withheld_list(const std::vector<assess::Finding>& withheld) {
 std::string pier_headline(const assess::PierAssessment& p) {
   const assess::PierLoadFigures& f = p.pier_loads;
   if (!f.available) return "-";
-  return fmt::format("{}, {}", format_force(f.shear_peak_N),
-                     format_moment(f.moment_peak_N_m));
+  return fmt::format("{}, {}", format_force(f.shear_peak_N), format_moment(f.moment_peak_N_m));
 }
 
 std::string pier_detail(const assess::PierAssessment& p) {
@@ -281,7 +279,7 @@ std::string not_reached_glance_html(const assess::PierAssessment& p) {
   h += fmt::format(
       "<div class=\"card\"><h3>Flow front at the end</h3><div class=\"big\">{}</div>"
       "<small>{}</small></div>\n",
-      !r.gap_m      ? std::string("-")
+      !r.gap_m       ? std::string("-")
       : *r.gap_m < 0 ? fmt::format("{:.3g} m beyond", -*r.gap_m)
                      : fmt::format("{:.3g} m short", *r.gap_m),
       r.estimated_arrival_s ? fmt::format("advancing at {:.3g} m/s: arrival at about t = {:.3g} s",
@@ -314,13 +312,15 @@ std::string glance_html(const assess::Assessment& a) {
       format_force(L.peak_raw_N), format_force(p.net_loads.peak_N),
       format_force(p.design.peak.design_N), escape_xml(p.design.peak.governs), p.design.peak.factor,
       escape_xml(detail::unresolved_mark(
-          assess::resolution_note(p.resolution, {assess::Quantity::pier_width}))));
+          assess::resolution_note(p.resolution, assess::kPeakLoadRestsOn))));
   h += fmt::format(
       "<div class=\"card\"><h3>Static load, {} (simulated, characteristic)</h3><div "
-      "class=\"big\">{}</div><small>{}; whole pier (net) {}</small></div>\n",
+      "class=\"big\">{}</div><small>{}; whole pier (net) {}{}</small></div>\n",
       escape_xml(on), L.static_N ? format_force(L.static_N) : "not settled",
       escape_xml(detail::static_text(L)),
-      p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled");
+      p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled",
+      escape_xml(detail::unresolved_mark(
+          assess::resolution_note(p.resolution, assess::kStaticLoadRestsOn))));
   h += fmt::format(
       "<div class=\"card\"><h3>Blockage risk</h3><div class=\"big {}\">{}</div>{}</div>\n",
       risk_class(p.risk.blockage), escape_xml(p.risk.blockage),
@@ -351,8 +351,9 @@ std::string glance_html(const assess::Assessment& a) {
 std::string spacing_caveat(const assess::Assessment& a) {
   return fmt::format(
       "Every simulated figure is that of this run's spacing, dx = {:g} m, and moves with it: the "
-      "static load on the impact face of the study's viscous flume had not converged at "
-      "dx = 0.015 m (docs/accuracy.md). pierflow study shows how this site's figures move.",
+      "static load on the impact face of the study's viscous flume fell from 16.2 to 9.1 N "
+      "between dx = 0.04 and 0.015 m, its deposit spreading wider at every step, and had not "
+      "converged (docs/accuracy.md). pierflow study shows how this site's figures move.",
       a.run.dx_m);
 }
 
@@ -603,12 +604,15 @@ std::string run_report_markdown(const assess::Assessment& a) {
   } else {
     m += fmt::format(
         "* **Peak load, {} (simulated, characteristic):** {} at t = {:.3g} s ({}); raw maximum "
-        "{}; whole pier (net) {}\n",
+        "{}; whole pier (net) {}{}\n",
         on, format_force(L.peak_N), L.peak_time_s, a.settings.filter.kind(),
-        format_force(L.peak_raw_N), format_force(p.net_loads.peak_N));
-    m += fmt::format("* **Static load, {} (simulated, characteristic):** {}; whole pier (net) {}\n",
-                     on, detail::static_text(L),
-                     p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled");
+        format_force(L.peak_raw_N), format_force(p.net_loads.peak_N),
+        detail::unresolved_mark(assess::resolution_note(p.resolution, assess::kPeakLoadRestsOn)));
+    m += fmt::format(
+        "* **Static load, {} (simulated, characteristic):** {}; whole pier (net) {}{}\n", on,
+        detail::static_text(L),
+        p.net_loads.static_N ? format_force(p.net_loads.static_N) : "not settled",
+        detail::unresolved_mark(assess::resolution_note(p.resolution, assess::kStaticLoadRestsOn)));
     m += fmt::format("* **Base shear and overturning moment:** {}; {}\n", pier_headline(p),
                      pier_detail(p));
     m += "* **Blockage risk:** " + p.risk.blockage;

@@ -311,13 +311,15 @@ std::vector<Row> key_rows(const assess::Assessment& a) {
       }
       return;
     }
-    const std::string width =
-        unresolved_mark(assess::resolution_note(p.resolution, {assess::Quantity::pier_width}));
     rows.push_back(
-        {"peak load, " + what, fmt::format("{} at t = {:.3g} s filtered; raw {} at t = {:.3g} s{}",
-                                           format_force(L.peak_N), L.peak_time_s,
-                                           format_force(L.peak_raw_N), L.peak_raw_time_s, width)});
-    rows.push_back({"static load, " + what, static_text(L) + width});
+        {"peak load, " + what,
+         fmt::format(
+             "{} at t = {:.3g} s filtered; raw {} at t = {:.3g} s{}", format_force(L.peak_N),
+             L.peak_time_s, format_force(L.peak_raw_N), L.peak_raw_time_s,
+             unresolved_mark(assess::resolution_note(p.resolution, assess::kPeakLoadRestsOn)))});
+    rows.push_back(
+        {"static load, " + what, static_text(L) + unresolved_mark(assess::resolution_note(
+                                                      p.resolution, assess::kStaticLoadRestsOn))});
     rows.push_back({"dynamic amplification, " + what, L.amplification
                                                           ? fmt::format("{:.3g}", *L.amplification)
                                                           : "- (" + L.amplification_note + ")"});

@@ -266,6 +266,9 @@ TEST(Resolution, AnUnresolvedRunIsMarkedInTheSummaryAndTheReport) {
   }
   EXPECT_EQ(j["regime"]["resolved"], false);
   EXPECT_TRUE(contains(j["loads"]["unresolved"].get<std::string>(), "pier width"));
+  EXPECT_FALSE(contains(j["loads"]["unresolved"].get<std::string>(), "flow depth"));
+  EXPECT_TRUE(contains(j["loads"]["peak_unresolved"].get<std::string>(), "flow depth"));
+  EXPECT_TRUE(contains(j["loads"]["peak_unresolved"].get<std::string>(), "pier width"));
   EXPECT_TRUE(contains(j["design_loads"]["peak"]["unresolved"].get<std::string>(), "4 dx"));
   bool froude_withheld = false;
   for (const nlohmann::json& c : j["verdict"]["not_checked"]) {
@@ -288,6 +291,42 @@ TEST(Resolution, AnUnresolvedRunIsMarkedInTheSummaryAndTheReport) {
   EXPECT_EQ(jf["resolution"]["all_resolved"], true);
   EXPECT_TRUE(jf["regime"]["unresolved"].is_null());
   EXPECT_FALSE(contains(pages::run_report_html(fine, {}), "[unresolved"));
+}
+
+TEST(Resolution, AShallowFlowMarksThePeakLoadAndNotTheStaticLoad) {
+  // dx = 0.04 m: the 0.2 m pier is 5 dx (resolved), h = 0.06 m is 1.5 dx. The surge strikes as
+  // one or two particle layers, so its peak is marked; the static load, on the resolved face, is
+  // not.
+  const Assessment a = assess_run(record(0.04));
+  const PierAssessment& p = a.main();
+  ASSERT_FALSE(p.resolution.resolved(Quantity::flow_depth));
+  ASSERT_TRUE(p.resolution.resolved(Quantity::pier_width));
+  const nlohmann::json j = assessment_json(a);
+  for (const char* loads : {"loads", "net_loads"}) {
+    EXPECT_TRUE(j[loads]["unresolved"].is_null()) << loads;
+    EXPECT_TRUE(contains(j[loads]["peak_unresolved"].get<std::string>(),
+                         "rests on the flow depth at the pier, 1.5 dx"))
+        << loads;
+  }
+  EXPECT_TRUE(contains(j["design_loads"]["peak"]["unresolved"].get<std::string>(),
+                       "the flow depth at the pier, 1.5 dx"));
+  EXPECT_TRUE(j["design_loads"]["static"]["unresolved"].is_null());
+  const std::string md = pages::run_report_markdown(a);
+  const auto line_of = [&](const std::string& head) {
+    const std::size_t at = md.find(head);
+    return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+  };
+  const std::string peak = line_of("* **Peak load, impact face");
+  const std::string stat = line_of("* **Static load, impact face");
+  ASSERT_FALSE(peak.empty());
+  ASSERT_FALSE(stat.empty());
+  EXPECT_TRUE(contains(peak, "[unresolved: rests on the flow depth at the pier, 1.5 dx")) << peak;
+  EXPECT_FALSE(contains(stat, "[unresolved")) << stat;
+
+  // A flow of two spacings and more leaves the peak unmarked.
+  const nlohmann::json jf = assessment_json(assess_run(record(0.03)));
+  EXPECT_TRUE(jf["loads"]["peak_unresolved"].is_null());
+  EXPECT_TRUE(jf["design_loads"]["peak"]["unresolved"].is_null());
 }
 
 // The brief's case: a 1.0 m pier under a deck 2.0 m above the bed, the flow topping out at

@@ -131,11 +131,11 @@ TEST(TerrainFlume, Case4AtTheQuickPresetGivesTheFlumesPeakAndDeposit) {
   const Figures reference = run_quick(flume_site, dir / "flume-run");
 
   // The tolerance: how much the flume's own figures change from the quick preset's spacing to
-  // the next rung of its ladder, 0.04 m to 0.03 m (docs/accuracy.md, "The static load under
-  // refinement: flume case 4": filtered peak 69.2 -> 32.8 N, deposit at the pier 0.090 ->
-  // 0.105 m). A terrain that is the flume differs from it by how its ground is discretised, which
-  // a change of the spacing changes as much.
-  constexpr double kPeakScatter_N = 69.2 - 32.8, kDepositScatter_m = 0.105 - 0.090;
+  // the next rung of its ladder, 0.04 m to 0.03 m, at the default cap both scenes run with
+  // (docs/validation.md, "The study's flume as a terrain": filtered peak 69.16 -> 32.84 N,
+  // deposit at the pier 0.080 -> 0.0975 m). A terrain that is the flume differs from it by how
+  // its ground is discretised, which a change of the spacing changes as much.
+  constexpr double kPeakScatter_N = 69.16 - 32.84, kDepositScatter_m = 0.0975 - 0.080;
   std::printf(
       "terrain - flume: peak %+.3g N (tolerance %.3g N), deposit at the pier %+.3g m "
       "(tolerance %.3g m), static %+.3g N; fluid %+.2f %%\n",

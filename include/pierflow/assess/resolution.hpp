@@ -71,4 +71,11 @@ std::string resolution_note(const Resolution& r, std::initializer_list<Quantity>
 std::string rests_on_text(const Resolution& r, const std::vector<Quantity>& quantities);
 std::string resolution_note(const Resolution& r, const std::vector<Quantity>& quantities);
 
+// What the simulated loads rest on. The static load: the pier's width (the face its pressure acts
+// on). The peak load also on the flow depth at the pier: a surge one or two particle layers deep
+// strikes as single particles, and its filtered peak moves with any perturbation of the run
+// (docs/accuracy.md, "The regularisation cap" and "The static load under refinement").
+inline const std::vector<Quantity> kStaticLoadRestsOn = {Quantity::pier_width};
+inline const std::vector<Quantity> kPeakLoadRestsOn = {Quantity::flow_depth, Quantity::pier_width};
+
 }  // namespace pierflow::assess
