@@ -496,6 +496,14 @@ void RunSession::step_to_end() {
   } catch (const sph::InstabilityError& e) {
     outcome_.status = RunStatus::unstable;
     outcome_.error = e.what();
+    // Without artificial viscosity nothing but the material damps two particles closing at
+    // speed; in a low-viscous flow the spray of a splash is where that happens (docs/stability.md).
+    if (solver_->settings().artificial_viscosity_alpha <= 0.0) {
+      outcome_.error +=
+          "; without artificial viscosity a spray of fast, sparse particles (the splash of a "
+          "low-viscous flow) can do this: pierflow run --artificial-viscosity 0.01 damps it "
+          "(docs/stability.md)";
+    }
   }
 }
 

@@ -335,6 +335,9 @@ TEST(RunSite, InstabilityStopsWithItsMessage) {
   EXPECT_EQ(outcome.status, driver::RunStatus::unstable);
   EXPECT_EQ(driver::exit_code(outcome.status), 3);
   EXPECT_NE(outcome.error.find("numerical instability"), std::string::npos) << outcome.error;
+  // The run has no artificial viscosity, so the message says what damps a splash.
+  ASSERT_EQ(prepared.scene.settings.artificial_viscosity_alpha, 0.0);
+  EXPECT_NE(outcome.error.find("--artificial-viscosity 0.01"), std::string::npos) << outcome.error;
   const nlohmann::json summary = report::read_json_file(outcome.summary_path);
   EXPECT_EQ(summary["run"]["complete"], false);
   EXPECT_EQ(summary["run"]["stopped"], "instability");
