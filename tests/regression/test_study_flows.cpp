@@ -95,7 +95,7 @@ TEST(StudyFlows, TheViscousFiguresDoNotHangOnTheRegularisationCap) {
   fs::remove_all(root);
 
   // Ten times the default cap changes the peak and the static load on the impact face by less
-  // than 5 % (measured: +0.3 % and -3.9 %) ...
+  // than 5 % (measured: +0.35 % and -4.2 %) ...
   ASSERT_TRUE(scene.settled);
   ASSERT_TRUE(stiffer.settled);
   EXPECT_NEAR(stiffer.peak_N, scene.peak_N, 0.05 * scene.peak_N);
