@@ -25,6 +25,7 @@ namespace {
 
 struct Loads {
   double eta_max_Pa_s = 0.0;  // the cap the run had
+  double dx_m = 0.0;          // its particle spacing
   double deposit_m = 0.0;     // the final deposit at the pier
   double peak_N = 0.0;
   double window_mean_N = 0.0;  // the face load over the final window, settled or not
@@ -50,6 +51,7 @@ Loads run_quick(const std::string& site, const fs::path& root,
                          .at("solver")
                          .at("eta_max_Pa_s")
                          .get<double>();
+  out.dx_m = summary.at("run").at("dx_m").get<double>();
   out.deposit_m = summary.at("deposit").at("depth_at_pier_m").get<double>();
   out.peak_N = L.at("peak_N").get<double>();
   out.window_mean_N = L.at("static_window").at("mean_N").get<double>();
@@ -103,7 +105,7 @@ TEST(StudyFlows, TheViscousFiguresDoNotHangOnTheRegularisationCap) {
   // ... and the deposit at the pier by 5 % or one particle, whichever is more: one particle in a
   // deposit cell (2 dx square) is dx^3 / (2 dx)^2 = dx / 4 of equivalent thickness, 0.01 m at
   // the quick preset's 0.04 m, an eighth of the 0.08 m deposit (measured: 0.08 -> 0.09 m).
-  const double one_particle_m = 0.04 / 4.0;
+  const double one_particle_m = scene.dx_m / 4.0;
   EXPECT_NEAR(stiffer.deposit_m, scene.deposit_m,
               std::max(0.05 * scene.deposit_m, one_particle_m) * (1.0 + 1e-9));
 }
